@@ -1,0 +1,29 @@
+# One GoogleTest binary per source folder; tests/<folder>/ mirrors <folder>/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(holdwatch_test_binary name folder)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    HOLDWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HOLDWATCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  holdwatch_project_target(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+holdwatch_test_binary(test_sim_core sim_core holdwatch_sim_core)
+holdwatch_test_binary(test_scene scene holdwatch_scene)
+holdwatch_test_binary(test_cli cli holdwatch_cli_lib)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/CMakeLists.txt)
+  add_subdirectory(nodes)
+endif()
+
+# The physics core stays free of middleware and YAML headers.
+add_test(NAME sim_core_has_no_middleware_includes
+         COMMAND ${CMAKE_COMMAND} -DSIM_CORE_DIR=${PROJECT_SOURCE_DIR}/sim_core
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sim_core_includes.cmake)

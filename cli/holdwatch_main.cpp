@@ -1,0 +1,31 @@
+// holdwatch: one executable with subcommands (the node executables are separate).
+#include <cstring>
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+namespace {
+
+void usage(std::ostream& out) {
+  out << "usage: holdwatch <command> [arguments]\n\n"
+         "commands:\n"
+         "  run <scene.yaml> [--out DIR] [--set key.path=value]...  run a scene, write\n"
+         "        DIR/timeseries.csv, DIR/plot.png and DIR/snapshots/\n"
+         "  validate <scene.yaml> [--set key.path=value]...         check a scene without running\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? 1 : 0;
+  }
+  const std::string command = argv[1];
+  const holdwatch::cli::Args args(argv + 2, argv + argc);
+  if (command == "run") return holdwatch::cli::run_command(args);
+  if (command == "validate") return holdwatch::cli::validate_command(args);
+  std::cerr << "holdwatch: unknown command '" << command << "'\n";
+  usage(std::cerr);
+  return 1;
+}

@@ -1,0 +1,95 @@
+# holdwatch scene template: every key, its unit and its default. Copy what you need; a key you
+# leave out takes the default shown, a component you leave out is not built at all. Unknown keys,
+# wrong types, non-finite or out-of-range values are refused at load with the file, the key path
+# and the reason (`holdwatch validate <scene.yaml>` checks a file without running it).
+# Frames: hull frame, y to port, z up, roll axis at the origin; positive roll = starboard down.
+
+name: example                 # scene name used in reports [text]; default: the file name
+description: ""              # free text
+
+gravity_m_s2: 9.81            # gravitational acceleration [m/s^2], >= 0
+
+# Hold walls: a closed polygon in the hull frame. Needed by the cargo component.
+hold:
+  shape: rectangle            # rectangle | bulk_carrier_section | polygon
+  thickness_m: 1.0            # section thickness t [m] (results are per this thickness of hold)
+  # rectangle
+  width_m: 0.5                # [m], required for a rectangle
+  height_m: 0.5               # [m], required for a rectangle
+  centre_y_m: 0.0             # y of the rectangle's centre line [m]
+  bottom_z_m: 0.0             # z of the floor relative to the roll axis [m]
+  # bulk_carrier_section (symmetric about y = 0; defaults are a Supramax hold)
+  # breadth_m: 32.26          # moulded breadth [m]
+  # depth_m: 18.0             # moulded depth to the main deck [m]
+  # double_bottom_m: 1.8      # inner-bottom height above the baseline [m]
+  # hopper_width_m: 5.0       # horizontal width of a hopper tank [m]
+  # hopper_height_m: 3.5      # vertical rise of the hopper slope [m]
+  # topside_height_m: 4.0     # vertical drop of the topside-tank slope at the side shell [m]
+  # hatch_half_width_m: 8.5   # half the hatch width [m]
+  # coaming_height_m: 2.0     # hatch coaming above the deck [m]
+  # keel_z_m: -9.0            # baseline z relative to the roll axis [m]
+  # polygon
+  # points_m: [[-0.25, 0], [0.25, 0], [0.25, 0.5], [-0.25, 0.5]]   # [y, z] vertices [m]
+
+# Cargo: 2D DEM of disks (physics.md section 1). Naming it builds the cargo model.
+cargo:
+  particles:
+    count: 256                # number of disks, 1 .. 1e6
+    radius_m: 0.01            # one radius [m], or radius_min_m / radius_max_m for a uniform spread
+    # radius_min_m: 0.01      # [m]
+    # radius_max_m: 0.01      # [m], >= radius_min_m
+    density_kg_m3: 2500       # particle density rho_p [kg/m^3]
+  fill:
+    shape: flat               # flat (trimmed) | peak (cone at the repose angle)
+    seed: 1                   # seed of the deterministic fill, 0 .. 2^31-1
+    spacing_factor: 1.05      # lattice pitch / particle diameter, 0.9 .. 3 (1 = touching at start)
+    jitter: 0.5               # random shift as a share of the free gap, 0 .. 1
+    repose_angle_deg: 35      # slope of a peak pile [deg], 0 .. 80
+    peak_y_m: 0.0             # y of the peak [m]
+    settle_time_s: 1.0        # settling under gravity with the hold at rest before t = 0 [s]
+  layers:                     # counted from the bottom by mass; default one layer at MC 0.35
+    - mass_fraction: 1.0      # share of the cargo mass (0, 1]; the layers add up to 1
+      moisture_content: 0.35  # MC, wet basis, 0 .. 0.99; friction follows physics.md 2.6
+      # friction: 0.8         # override of the sliding friction mu [-]
+      # rolling_friction: 0.6 # override of the rolling friction mu_r [-]
+  contact:
+    model: rolling_resistance_linear   # linear | rolling_resistance_linear
+    effective_modulus_pa: 1.0e5        # E* [Pa]; k_n = 2 rbar t E* / L (PFC), (0, 1e12]
+    normal_to_shear_ratio: 2.0         # kappa* = k_n / k_s [-], 1 .. 100
+    damping_normal: 0.2                # beta_n, critical damping ratio [-], 0 .. 0.99
+    damping_shear: 0.2                 # beta_s [-], 0 .. 0.99
+    dashpot_mode: 3                    # PFC mode 0..3: bit 0 no tension, bit 1 no shear dashpot when sliding
+
+# Motion of the hold with the hull.
+motion:
+  type: prescribed            # none | prescribed (the parts below need prescribed)
+  sway:                       # y_O(t) [m]: amplitude sin(2 pi f t + phase) or amplitude (1 - cos(...))
+    amplitude_m: 0.0          # [m]
+    frequency_hz: 0.0         # [Hz], > 0 with an amplitude
+    phase_rad: 0.0            # [rad]
+    waveform: sine            # sine | one_minus_cos
+  heave:                      # z_O(t) [m], same keys as sway
+    amplitude_m: 0.0
+  roll:                       # phi(t) [rad]
+    amplitude_rad: 0.0        # [rad]
+    frequency_hz: 0.0         # [Hz]
+    phase_rad: 0.0            # [rad]
+    waveform: sine            # sine | one_minus_cos
+  tilt:                       # static incline: half-cosine ramp from 0 to angle_deg, then held
+    angle_deg: 0              # [deg], -180 .. 180 (required when tilt is given)
+    ramp_time_s: 0            # [s]
+    start_time_s: 0           # [s]
+  time_series:                # sampled motion added to the above
+    file: example_motion.csv  # CSV relative to the scene file, header t_s,sway_m,heave_m,roll_rad
+
+time:
+  duration_s: 2               # simulated time after settling [s]
+  dt_s: 1.0e-4                # time step [s]; leave out for the automatic step. A step above the
+                              # stability limit is refused (holdwatch validate prints the limit)
+  auto_dt_fraction: 0.1       # automatic dt as a share of the contact duration, (0, 0.1]
+  output_interval_s: 0.01     # time-series sampling [s]; wall loads are means over the interval
+  snapshot_interval_s: 0      # particle snapshots [s]; 0 = none
+
+outputs:
+  plot: true                  # write plot.png (and snapshot pictures) with gnuplot
+  snapshots: true             # write snapshots/ when snapshot_interval_s > 0

@@ -1,0 +1,46 @@
+// A scene file as loaded: the components it names and their definitions. A component that the
+// file does not name stays empty and is never built (mission: "leave out what a scene does not
+// need").
+#pragma once
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sim_core/dem/cargo_scene.hpp"
+
+namespace holdwatch::scene {
+
+struct OutputsDef {
+  bool plot = true;       ///< write plot.png next to the CSV
+  bool snapshots = true;  ///< write particle snapshots when time.snapshot_interval_s > 0
+};
+
+struct Scene {
+  std::string file;         ///< path it was loaded from
+  std::string name;
+  std::string description;
+  std::optional<dem::CargoSceneDef> cargo;  ///< the cargo DEM component
+  OutputsDef outputs;
+  std::set<std::string> keys_read;  ///< every key path the loader looked at
+};
+
+/// One "--set a.b.c=value" override.
+struct Override {
+  std::string key_path;
+  std::string value;
+};
+/// Parses "a.b.c=value"; throws std::invalid_argument when there is no '='.
+Override parse_override(const std::string& text);
+
+/// Loads and validates a scene. Throws SceneError (file, key path, reason) on any problem:
+/// unknown keys, wrong types, non-finite or out-of-range values, inconsistent geometry,
+/// particles that do not fit, a time step above the stability limit.
+Scene load_scene(const std::string& path, const std::vector<Override>& overrides = {});
+
+/// The same from YAML text (tests); `file` names it in errors and resolves relative paths.
+Scene load_scene_text(const std::string& yaml, const std::string& file,
+                      const std::vector<Override>& overrides = {});
+
+}  // namespace holdwatch::scene

@@ -1,0 +1,763 @@
+#include "sim_core/dem/cargo_model.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "sim_core/common/constants.hpp"
+#include "sim_core/common/random.hpp"
+#include "sim_core/liquefaction/friction_laws.hpp"
+
+namespace holdwatch::dem {
+namespace {
+
+constexpr int kStageCount = static_cast<int>(StageId::kCount);
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// Closest point of feature f to p; returns false when the closest point of a segment is one of
+// its end points (that corner belongs to the neighbouring segment or to a point feature).
+inline bool closest_point(const WallFeature& f, double py, double pz, double& cy, double& cz) {
+  if (f.is_point) {
+    cy = f.a.y;
+    cz = f.a.z;
+    return true;
+  }
+  const double s = (py - f.a.y) * f.tangent.y + (pz - f.a.z) * f.tangent.z;
+  if (s <= 0 || s >= f.length) return false;
+  cy = f.a.y + s * f.tangent.y;
+  cz = f.a.z + s * f.tangent.z;
+  return true;
+}
+
+}  // namespace
+
+void ParticleArrays::resize(std::size_t n, bool with_stress) {
+  for (auto* v : {&y, &z, &vy, &vz, &spin, &fy, &fz, &torque, &radius, &mass, &inv_mass,
+                  &inv_inertia, &friction, &rolling_friction, &moisture}) {
+    v->assign(n, 0.0);
+  }
+  for (auto* v : {&stress_yy, &stress_yz, &stress_zy, &stress_zz}) v->assign(with_stress ? n : 0, 0.0);
+}
+
+CargoModel::CargoModel(const CargoSceneDef& scene, bool with_particle_stress)
+    : scene_(scene), with_stress_(with_particle_stress) {
+  const ParticlesDef& pd = scene_.particles;
+  if (pd.count < 1) throw std::invalid_argument("particle count must be >= 1");
+  if (!(pd.radius_min > 0) || !(pd.radius_max >= pd.radius_min)) {
+    throw std::invalid_argument("particle radii need 0 < radius_min <= radius_max");
+  }
+  geometry_ = make_hold_geometry(scene_.hold_polygon);
+  rolling_ = scene_.contact.model == ContactModelKind::kRollingResistanceLinear;
+  limits_ = time_step_limits(scene_.contact, pd, scene_.thickness, scene_.time.auto_dt_fraction);
+  if (scene_.time.dt) {
+    dt_ = *scene_.time.dt;
+    if (!(dt_ > 0)) throw std::invalid_argument("time step must be > 0, got " + fmt(dt_));
+    if (dt_ > limits_.stable_limit) {
+      throw std::invalid_argument(
+          "time step " + fmt(dt_) + " s exceeds the stability limit " + fmt(limits_.stable_limit) +
+          " s set by the " + limits_.stiffest_mode + " contact mode of the lightest disk (contact " +
+          "duration " + fmt(limits_.contact_duration) + " s); request dt <= " +
+          fmt(limits_.stable_limit) + " s or leave it unset for the automatic " +
+          fmt(limits_.automatic) + " s");
+    }
+  } else {
+    dt_ = limits_.automatic;
+  }
+  kn_wall_ = 2.0 * scene_.thickness * scene_.contact.effective_modulus;
+  inv_kappa_ = 1.0 / scene_.contact.normal_to_shear_ratio;
+  ks_wall_ = kn_wall_ * inv_kappa_;
+
+  const char* names[kStageCount] = {"kinematics",    "drift",         "neighbours", "body_forces",
+                                    "pair_contacts", "wall_contacts", "kick"};
+  for (int s = 0; s < kStageCount; ++s) stages_[s].name = names[s];
+
+  fill();
+  build_cells();
+  settle();
+}
+
+void CargoModel::fill() {
+  const ParticlesDef& pd = scene_.particles;
+  const FillDef& fd = scene_.fill;
+  const double pitch = 2.0 * pd.radius_max * fd.spacing_factor;
+  const double row = pitch * std::sqrt(3.0) / 2.0;
+  struct Candidate {
+    double priority, y, z;
+  };
+  std::vector<Candidate> candidates;
+  const double clearance = pd.radius_max * std::max(1.0, fd.spacing_factor);
+  const double tan_repose = std::tan(fd.repose_angle);
+  int row_index = 0;
+  for (double z = geometry_.box_min.z + clearance; z <= geometry_.box_max.z - clearance + 1e-12;
+       z += row, ++row_index) {
+    const double offset = (row_index % 2) ? 0.5 * pitch : 0.0;
+    for (double y = geometry_.box_min.y + clearance + offset;
+         y <= geometry_.box_max.y - clearance + 1e-12; y += pitch) {
+      const Vec2 c{y, z};
+      if (!geometry_.contains(c) || geometry_.distance_to_walls(c) < clearance) continue;
+      double priority = z;
+      if (fd.shape == FillShape::kPeak) priority += std::abs(y - fd.peak_y) * tan_repose;
+      candidates.push_back({priority, y, z});
+    }
+  }
+  const std::size_t n = static_cast<std::size_t>(pd.count);
+  if (candidates.size() < n) {
+    throw std::invalid_argument(std::to_string(pd.count) + " particles of radius up to " +
+                                fmt(pd.radius_max) + " m do not fit in the hold: it has room for " +
+                                std::to_string(candidates.size()) + " at a pitch of " + fmt(pitch) +
+                                " m");
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.priority != b.priority) return a.priority < b.priority;
+    if (a.z != b.z) return a.z < b.z;
+    return a.y < b.y;
+  });
+  candidates.resize(n);
+  // Lowest first, so that layers counted from the bottom by mass take the first particles.
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.z < b.z; });
+
+  p_.resize(n, with_stress_);
+  Random rng(fd.seed);
+  double mass_total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = pd.radius_min == pd.radius_max ? pd.radius_min
+                                                    : rng.uniform(pd.radius_min, pd.radius_max);
+    const double free_gap = std::max(0.0, 0.5 * pitch - r);
+    const double jitter = fd.jitter * free_gap;
+    p_.radius[i] = r;
+    p_.y[i] = candidates[i].y + (jitter > 0 ? rng.uniform(-jitter, jitter) : 0.0);
+    p_.z[i] = candidates[i].z + (jitter > 0 ? rng.uniform(-jitter, jitter) : 0.0);
+    const double m = pd.density * kPi * r * r * scene_.thickness;
+    p_.mass[i] = m;
+    p_.inv_mass[i] = 1.0 / m;
+    p_.inv_inertia[i] = 2.0 / (m * r * r);
+    mass_total += m;
+  }
+  total_mass_ = mass_total;
+
+  // Layers by mass from the bottom.
+  double layer_total = 0;
+  for (const LayerDef& l : scene_.layers) layer_total += l.mass_fraction;
+  std::size_t layer = 0;
+  double layer_top = scene_.layers.empty() ? 1.0 : scene_.layers[0].mass_fraction / layer_total;
+  double cumulative = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double share = (cumulative + 0.5 * p_.mass[i]) / mass_total;
+    while (layer + 1 < scene_.layers.size() && share > layer_top) {
+      ++layer;
+      layer_top += scene_.layers[layer].mass_fraction / layer_total;
+    }
+    cumulative += p_.mass[i];
+    const LayerDef& l = scene_.layers.empty() ? LayerDef{} : scene_.layers[layer];
+    p_.moisture[i] = l.moisture_content;
+    p_.friction[i] = l.friction ? *l.friction : liquefaction::friction_from_moisture(l.moisture_content);
+    p_.rolling_friction[i] = l.rolling_friction
+                                 ? *l.rolling_friction
+                                 : liquefaction::rolling_friction_from_moisture(l.moisture_content);
+  }
+}
+
+void CargoModel::build_cells() {
+  const std::size_t n = p_.size();
+  const double r_max = scene_.particles.radius_max;
+  skin_ = 0.5 * r_max;
+  cell_size_ = 2.0 * r_max + skin_;
+  const double span_y = geometry_.box_max.y - geometry_.box_min.y;
+  const double span_z = geometry_.box_max.z - geometry_.box_min.z;
+  cells_y_ = std::max(1, static_cast<int>(span_y / cell_size_));
+  cells_z_ = std::max(1, static_cast<int>(span_z / cell_size_));
+  // Keep cells at least cell_size_ wide so neighbours are always in adjacent cells.
+  cell_start_.assign(static_cast<std::size_t>(cells_y_) * cells_z_ + 1, 0);
+  cell_cursor_.assign(cell_start_.size(), 0);
+  cell_particles_.assign(n, 0);
+  particle_cell_.assign(n, 0);
+  y_ref_.assign(n, 0);
+  z_ref_.assign(n, 0);
+
+  // List capacity from the packing bound: disks of radius >= r_min whose centres lie within
+  // r_i + r_max + skin of a disk cover at most the annulus area over pi r_min^2 (times 1/0.9069,
+  // the densest packing). A half list keeps half of them.
+  const double r_min = scene_.particles.radius_min;
+  const double reach = 2.0 * r_max + skin_ + r_min;
+  const double per_particle = std::ceil(reach * reach / (r_min * r_min) / 0.9069 * 0.5) + 2;
+  const std::size_t capacity = n * static_cast<std::size_t>(per_particle);
+  for (auto* v : {&pair_start_, &pair_start_old_, &wall_start_, &wall_start_old_}) {
+    v->assign(n + 1, 0);
+  }
+  pair_j_.assign(capacity, 0);
+  pair_j_old_.assign(capacity, 0);
+  pair_hist_.assign(capacity, {});
+  pair_hist_old_.assign(capacity, {});
+  // A disk can touch at most a few wall features (a corner: two segments and one vertex).
+  const std::size_t wall_capacity = n * 4;
+  wall_k_.assign(wall_capacity, 0);
+  wall_k_old_.assign(wall_capacity, 0);
+  wall_hist_.assign(wall_capacity, {});
+  wall_hist_old_.assign(wall_capacity, {});
+  pair_count_ = wall_count_ = 0;
+  force_rebuild_ = true;
+}
+
+bool CargoModel::needs_rebuild() const {
+  if (force_rebuild_) return true;
+  const std::size_t n = p_.size();
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dy = p_.y[i] - y_ref_[i];
+    const double dz = p_.z[i] - z_ref_[i];
+    if (dy * dy + dz * dz > limit2) return true;
+  }
+  return false;
+}
+
+void CargoModel::rebuild_neighbours() {
+  const std::size_t n = p_.size();
+  const int ncells = cells_y_ * cells_z_;
+  const auto cell_of = [&](std::size_t i) {
+    int cy = static_cast<int>((p_.y[i] - geometry_.box_min.y) / cell_size_);
+    int cz = static_cast<int>((p_.z[i] - geometry_.box_min.z) / cell_size_);
+    // Disks outside the box (a blown-up run) are binned at the edge; they are reported, not lost.
+    cy = std::clamp(cy, 0, cells_y_ - 1);
+    cz = std::clamp(cz, 0, cells_z_ - 1);
+    return cz * cells_y_ + cy;
+  };
+  std::fill(cell_start_.begin(), cell_start_.end(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double yi = p_.y[i], zi = p_.z[i];
+    if (!std::isfinite(yi) || !std::isfinite(zi)) {
+      particle_cell_[i] = 0;
+    } else {
+      particle_cell_[i] = cell_of(i);
+    }
+    ++cell_start_[particle_cell_[i] + 1];
+  }
+  for (int c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
+  std::copy(cell_start_.begin(), cell_start_.end(), cell_cursor_.begin());
+  for (std::size_t i = 0; i < n; ++i) cell_particles_[cell_cursor_[particle_cell_[i]]++] = static_cast<int>(i);
+
+  // Swap current lists into *_old_ and build new ones, carrying history over by merging.
+  pair_start_.swap(pair_start_old_);
+  pair_j_.swap(pair_j_old_);
+  pair_hist_.swap(pair_hist_old_);
+  wall_start_.swap(wall_start_old_);
+  wall_k_.swap(wall_k_old_);
+  wall_hist_.swap(wall_hist_old_);
+  const bool have_old = rebuilds_ > 0;
+
+  const std::size_t capacity = pair_j_.size();
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    pair_start_[i] = static_cast<int>(count);
+    const double yi = p_.y[i], zi = p_.z[i], ri = p_.radius[i];
+    const int ci = particle_cell_[i];
+    const int cy = ci % cells_y_, cz = ci / cells_y_;
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int z2 = cz + dz;
+      if (z2 < 0 || z2 >= cells_z_) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y2 = cy + dy;
+        if (y2 < 0 || y2 >= cells_y_) continue;
+        const int c = z2 * cells_y_ + y2;
+        for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          const int j = cell_particles_[k];
+          if (j <= static_cast<int>(i)) continue;
+          const double ddy = p_.y[j] - yi, ddz = p_.z[j] - zi;
+          const double cut = ri + p_.radius[j] + skin_;
+          if (ddy * ddy + ddz * ddz < cut * cut && count < capacity) pair_j_[count++] = j;
+        }
+      }
+    }
+    // Sorted by j so that the next rebuild can merge.
+    std::sort(pair_j_.begin() + pair_start_[i], pair_j_.begin() + static_cast<long>(count));
+    // Carry history over from the old list of i.
+    int old_k = have_old ? pair_start_old_[i] : 0;
+    const int old_end = have_old ? pair_start_old_[i + 1] : 0;
+    for (std::size_t k = pair_start_[i]; k < count; ++k) {
+      const int j = pair_j_[k];
+      while (old_k < old_end && pair_j_old_[old_k] < j) ++old_k;
+      pair_hist_[k] = (old_k < old_end && pair_j_old_[old_k] == j) ? pair_hist_old_[old_k]
+                                                                   : ContactHistory{};
+    }
+  }
+  pair_start_[n] = static_cast<int>(count);
+  pair_count_ = count;
+
+  const std::size_t wall_capacity = wall_k_.size();
+  std::size_t wcount = 0;
+  const int nfeatures = static_cast<int>(geometry_.features.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    wall_start_[i] = static_cast<int>(wcount);
+    const double cut = p_.radius[i] + skin_;
+    for (int f = 0; f < nfeatures; ++f) {
+      double cy = 0, cz = 0;
+      const WallFeature& w = geometry_.features[f];
+      // Segments: accept end regions within the cutoff too, the force stage decides each step.
+      bool near = false;
+      if (closest_point(w, p_.y[i], p_.z[i], cy, cz)) {
+        const double dy = p_.y[i] - cy, dz = p_.z[i] - cz;
+        near = dy * dy + dz * dz < cut * cut;
+      } else {
+        const double s = (p_.y[i] - w.a.y) * w.tangent.y + (p_.z[i] - w.a.z) * w.tangent.z;
+        const double sc = std::clamp(s, 0.0, w.length);
+        const double dy = p_.y[i] - (w.a.y + sc * w.tangent.y);
+        const double dz = p_.z[i] - (w.a.z + sc * w.tangent.z);
+        near = dy * dy + dz * dz < cut * cut;
+      }
+      if (near && wcount < wall_capacity) wall_k_[wcount++] = f;
+    }
+    int old_k = have_old ? wall_start_old_[i] : 0;
+    const int old_end = have_old ? wall_start_old_[i + 1] : 0;
+    for (std::size_t k = wall_start_[i]; k < wcount; ++k) {
+      const int f = wall_k_[k];
+      while (old_k < old_end && wall_k_old_[old_k] < f) ++old_k;
+      wall_hist_[k] = (old_k < old_end && wall_k_old_[old_k] == f) ? wall_hist_old_[old_k]
+                                                                   : ContactHistory{};
+    }
+  }
+  wall_start_[n] = static_cast<int>(wcount);
+  wall_count_ = wcount;
+
+  std::copy(p_.y.begin(), p_.y.end(), y_ref_.begin());
+  std::copy(p_.z.begin(), p_.z.end(), z_ref_.begin());
+  ++rebuilds_;
+  force_rebuild_ = false;
+}
+
+void CargoModel::stage_kinematics() {
+  if (!external_kinematics_) {
+    kinematics_ = settling_ ? HoldKinematics{} : scene_.motion.at(time_ + dt_);
+  }
+}
+
+void CargoModel::stage_drift() {
+  const std::size_t n = p_.size();
+  const double h = 0.5 * dt_;
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.vy[i] += h * p_.fy[i] * p_.inv_mass[i];
+    p_.vz[i] += h * p_.fz[i] * p_.inv_mass[i];
+    p_.spin[i] += h * p_.torque[i] * p_.inv_inertia[i];
+    p_.y[i] += dt_ * p_.vy[i];
+    p_.z[i] += dt_ * p_.vz[i];
+  }
+}
+
+void CargoModel::stage_body_forces() {
+  // Hold-frame acceleration of a free point (physics.md 1.3): R^T g - R^T a_O - alpha x r
+  // + omega^2 r - 2 omega x v; spin feels -I alpha.
+  const HoldKinematics& k = kinematics_;
+  const double c = std::cos(k.roll), s = std::sin(k.roll);
+  const double g = scene_.gravity;
+  // R^T (a_world) with R rotating hull (y, z) into the world by phi.
+  const double gy = -g * s, gz = -g * c;
+  const double ay = c * k.origin_acceleration.y + s * k.origin_acceleration.z;
+  const double az = -s * k.origin_acceleration.y + c * k.origin_acceleration.z;
+  const double uy = gy - ay, uz = gz - az;
+  const double w = k.roll_rate, w2 = w * w, alpha = k.roll_acceleration;
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = p_.mass[i];
+    const double y = p_.y[i], z = p_.z[i];
+    p_.fy[i] = m * (uy + alpha * z + w2 * y + 2.0 * w * p_.vz[i]);
+    p_.fz[i] = m * (uz - alpha * y + w2 * z - 2.0 * w * p_.vy[i]);
+    p_.torque[i] = -alpha / p_.inv_inertia[i];
+  }
+  if (with_stress_) {
+    std::fill(p_.stress_yy.begin(), p_.stress_yy.end(), 0.0);
+    std::fill(p_.stress_yz.begin(), p_.stress_yz.end(), 0.0);
+    std::fill(p_.stress_zy.begin(), p_.stress_zy.end(), 0.0);
+    std::fill(p_.stress_zz.begin(), p_.stress_zz.end(), 0.0);
+  }
+}
+
+template <bool kRolling, bool kStress>
+void CargoModel::stage_pair_contacts() {
+  const ContactDef& cd = scene_.contact;
+  const double E_t = 2.0 * scene_.thickness * cd.effective_modulus;
+  const double beta_n2 = 2.0 * cd.damping_normal, beta_s2 = 2.0 * cd.damping_shear;
+  const bool no_tension = cd.dashpot_mode & 1;
+  const bool no_shear_dashpot_sliding = cd.dashpot_mode & 2;
+  const double dt = dt_;
+  const double inv_kappa = inv_kappa_;
+  const std::size_t n = p_.size();
+  double* __restrict fy = p_.fy.data();
+  double* __restrict fz = p_.fz.data();
+  double* __restrict tq = p_.torque.data();
+  const double* __restrict py = p_.y.data();
+  const double* __restrict pz = p_.z.data();
+  const double* __restrict vy = p_.vy.data();
+  const double* __restrict vz = p_.vz.data();
+  const double* __restrict sp = p_.spin.data();
+  const double* __restrict rad = p_.radius.data();
+  const double* __restrict mass = p_.mass.data();
+  const double* __restrict mu = p_.friction.data();
+  const double* __restrict mur = p_.rolling_friction.data();
+  int active = 0;
+  double max_overlap = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double yi = py[i], zi = pz[i], ri = rad[i];
+    const double vyi = vy[i], vzi = vz[i], wi = sp[i], mi = mass[i];
+    double fyi = 0, fzi = 0, ti = 0;
+    const int end = pair_start_[i + 1];
+    for (int k = pair_start_[i]; k < end; ++k) {
+      const int j = pair_j_[k];
+      ContactHistory& h = pair_hist_[k];
+      const double dy = py[j] - yi, dz = pz[j] - zi;
+      const double rsum = ri + rad[j];
+      const double d2 = dy * dy + dz * dz;
+      if (d2 >= rsum * rsum) {
+        if (h.touching) h = ContactHistory{};
+        continue;
+      }
+      const double d = std::sqrt(d2);
+      const double inv_d = 1.0 / d;
+      const double ny = dy * inv_d, nz = dz * inv_d;  // unit normal from i to j
+      const double ty = -nz, tz = ny;                 // unit tangent
+      const double overlap = rsum - d;
+      const double li = ri - 0.5 * overlap, lj = rad[j] - 0.5 * overlap;
+      // Velocity of i relative to j at the contact point.
+      const double rot = wi * li + sp[j] * lj;
+      const double wy = vyi - vy[j] + rot * ty;
+      const double wz = vzi - vz[j] + rot * tz;
+      const double vn = wy * ny + wz * nz;  // > 0 while the overlap grows
+      const double vt = wy * ty + wz * tz;
+      const double rbar_over_l = std::min(ri, rad[j]) / rsum;
+      const double kn = E_t * rbar_over_l;
+      const double ks = kn * inv_kappa;
+      const double mj = mass[j];
+      const double mc = mi * mj / (mi + mj);
+      // A contact that has just become active uses only the part of the increment after touch.
+      double frac = 1.0;
+      if (!h.touching) {
+        const double approach = vn * dt;
+        frac = approach > overlap ? overlap / approach : 1.0;
+        h.touching = 1;
+      }
+      const double fn_el = kn * overlap;
+      double fn = fn_el + beta_n2 * std::sqrt(mc * kn) * vn;
+      if (no_tension && fn < 0) fn = 0;
+      double fs = h.shear_force - ks * vt * dt * frac;
+      const double fs_max = std::min(mu[i], mu[j]) * fn_el;
+      bool sliding = false;
+      if (std::abs(fs) > fs_max) {
+        fs = std::copysign(fs_max, fs);
+        sliding = true;
+      }
+      h.shear_force = fs;
+      double ft = fs;
+      if (!(sliding && no_shear_dashpot_sliding)) ft -= beta_s2 * std::sqrt(mc * ks) * vt;
+      // Force on i: -fn n + ft t; on j the opposite.
+      const double Fy = -fn * ny + ft * ty;
+      const double Fz = -fn * nz + ft * tz;
+      fyi += Fy;
+      fzi += Fz;
+      fy[j] -= Fy;
+      fz[j] -= Fz;
+      ti += li * ft;
+      tq[j] += lj * ft;
+      if constexpr (kRolling) {
+        const double rr = ri * rad[j] / rsum;
+        const double kr = ks * rr * rr;
+        double mr = h.rolling_moment - kr * (wi - sp[j]) * dt * frac;
+        const double mr_max = std::min(mur[i], mur[j]) * rr * fn_el;
+        if (std::abs(mr) > mr_max) mr = std::copysign(mr_max, mr);
+        h.rolling_moment = mr;
+        ti += mr;
+        tq[j] -= mr;
+      }
+      if constexpr (kStress) {
+        // Compression positive: minus (force on the particle) x (branch vector).
+        p_.stress_yy[i] -= Fy * li * ny;
+        p_.stress_yz[i] -= Fy * li * nz;
+        p_.stress_zy[i] -= Fz * li * ny;
+        p_.stress_zz[i] -= Fz * li * nz;
+        p_.stress_yy[j] -= Fy * lj * ny;
+        p_.stress_yz[j] -= Fy * lj * nz;
+        p_.stress_zy[j] -= Fz * lj * ny;
+        p_.stress_zz[j] -= Fz * lj * nz;
+      }
+      ++active;
+      const double rel = overlap / (2.0 * std::min(ri, rad[j]));
+      if (rel > max_overlap) max_overlap = rel;
+    }
+    fy[i] += fyi;
+    fz[i] += fzi;
+    tq[i] += ti;
+  }
+  active_contacts_ = active;
+  max_overlap_ = max_overlap;
+}
+
+template <bool kRolling, bool kStress>
+void CargoModel::stage_wall_contacts() {
+  const ContactDef& cd = scene_.contact;
+  const double beta_n2 = 2.0 * cd.damping_normal, beta_s2 = 2.0 * cd.damping_shear;
+  const bool no_tension = cd.dashpot_mode & 1;
+  const bool no_shear_dashpot_sliding = cd.dashpot_mode & 2;
+  const double kn = kn_wall_, ks = ks_wall_;
+  const double dt = dt_;
+  const std::size_t n = p_.size();
+  double wall_fy = 0, wall_fz = 0, wall_m = 0;
+  int active = 0;
+  double max_overlap = max_overlap_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int end = wall_start_[i + 1];
+    if (wall_start_[i] == end) continue;
+    const double yi = p_.y[i], zi = p_.z[i], ri = p_.radius[i], mi = p_.mass[i];
+    for (int k = wall_start_[i]; k < end; ++k) {
+      ContactHistory& h = wall_hist_[k];
+      const WallFeature& f = geometry_.features[wall_k_[k]];
+      double cy = 0, cz = 0;
+      bool touching = closest_point(f, yi, zi, cy, cz);
+      double dy = cy - yi, dz = cz - zi;
+      const double d2 = dy * dy + dz * dz;
+      if (touching) touching = d2 < ri * ri;
+      if (!touching) {
+        if (h.touching) h = ContactHistory{};
+        continue;
+      }
+      const double d = std::sqrt(d2);
+      const double ny = d > 0 ? dy / d : 0.0, nz = d > 0 ? dz / d : -1.0;
+      const double ty = -nz, tz = ny;
+      const double overlap = ri - d;
+      const double li = ri - 0.5 * overlap;
+      const double wy = p_.vy[i] + p_.spin[i] * li * ty;
+      const double wz = p_.vz[i] + p_.spin[i] * li * tz;
+      const double vn = wy * ny + wz * nz;
+      const double vt = wy * ty + wz * tz;
+      double frac = 1.0;
+      if (!h.touching) {
+        const double approach = vn * dt;
+        frac = approach > overlap ? overlap / approach : 1.0;
+        h.touching = 1;
+      }
+      const double fn_el = kn * overlap;
+      double fn = fn_el + beta_n2 * std::sqrt(mi * kn) * vn;
+      if (no_tension && fn < 0) fn = 0;
+      double fs = h.shear_force - ks * vt * dt * frac;
+      const double fs_max = p_.friction[i] * fn_el;
+      bool sliding = false;
+      if (std::abs(fs) > fs_max) {
+        fs = std::copysign(fs_max, fs);
+        sliding = true;
+      }
+      h.shear_force = fs;
+      double ft = fs;
+      if (!(sliding && no_shear_dashpot_sliding)) ft -= beta_s2 * std::sqrt(mi * ks) * vt;
+      const double Fy = -fn * ny + ft * ty;
+      const double Fz = -fn * nz + ft * tz;
+      p_.fy[i] += Fy;
+      p_.fz[i] += Fz;
+      double torque = li * ft;
+      double mr = 0;
+      if constexpr (kRolling) {
+        const double kr = ks * ri * ri;
+        mr = h.rolling_moment - kr * p_.spin[i] * dt * frac;
+        const double mr_max = p_.rolling_friction[i] * ri * fn_el;
+        if (std::abs(mr) > mr_max) mr = std::copysign(mr_max, mr);
+        h.rolling_moment = mr;
+        torque += mr;
+      }
+      p_.torque[i] += torque;
+      // Reaction on the wall at the same contact point as the action on the disk (the middle of
+      // the overlap), about the roll axis (the origin), so that moments balance exactly.
+      const double qy = yi + li * ny, qz = zi + li * nz;
+      wall_fy -= Fy;
+      wall_fz -= Fz;
+      wall_m += qy * (-Fz) - qz * (-Fy) - mr;
+      if constexpr (kStress) {
+        p_.stress_yy[i] -= Fy * li * ny;
+        p_.stress_yz[i] -= Fy * li * nz;
+        p_.stress_zy[i] -= Fz * li * ny;
+        p_.stress_zz[i] -= Fz * li * nz;
+      }
+      ++active;
+      const double rel = overlap / (2.0 * ri);
+      if (rel > max_overlap) max_overlap = rel;
+    }
+  }
+  active_contacts_ += active;
+  max_overlap_ = max_overlap;
+  last_wall_force_ = {wall_fy, wall_fz};
+  last_wall_moment_ = wall_m;
+  wall_load_.force_sum = wall_load_.force_sum + last_wall_force_;
+  wall_load_.moment_sum += wall_m;
+  ++wall_load_.steps;
+}
+
+void CargoModel::stage_kick() {
+  const std::size_t n = p_.size();
+  const double h = 0.5 * dt_;
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.vy[i] += h * p_.fy[i] * p_.inv_mass[i];
+    p_.vz[i] += h * p_.fz[i] * p_.inv_mass[i];
+    p_.spin[i] += h * p_.torque[i] * p_.inv_inertia[i];
+  }
+}
+
+void CargoModel::step() {
+  using Clock = std::chrono::steady_clock;
+  const auto run = [&](StageId id, auto&& body) {
+    Stage& s = stages_[static_cast<int>(id)];
+    if (!s.enabled) return;
+    if (!profiling_) {
+      body();
+      return;
+    }
+    const auto t0 = Clock::now();
+    body();
+    s.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  run(StageId::kKinematics, [&] { stage_kinematics(); });
+  run(StageId::kDrift, [&] { stage_drift(); });
+  run(StageId::kNeighbours, [&] {
+    if (needs_rebuild()) rebuild_neighbours();
+  });
+  run(StageId::kBodyForces, [&] { stage_body_forces(); });
+  run(StageId::kPairContacts, [&] {
+    if (rolling_) {
+      with_stress_ ? stage_pair_contacts<true, true>() : stage_pair_contacts<true, false>();
+    } else {
+      with_stress_ ? stage_pair_contacts<false, true>() : stage_pair_contacts<false, false>();
+    }
+  });
+  run(StageId::kWallContacts, [&] {
+    if (rolling_) {
+      with_stress_ ? stage_wall_contacts<true, true>() : stage_wall_contacts<true, false>();
+    } else {
+      with_stress_ ? stage_wall_contacts<false, true>() : stage_wall_contacts<false, false>();
+    }
+  });
+  run(StageId::kKick, [&] { stage_kick(); });
+  time_ += dt_;
+  ++step_count_;
+}
+
+void CargoModel::advance(long n) {
+  for (long s = 0; s < n; ++s) step();
+}
+
+void CargoModel::settle() {
+  // Forces of the initial configuration, so that the first half kick is consistent.
+  settling_ = true;
+  kinematics_ = HoldKinematics{};
+  rebuild_neighbours();
+  stage_body_forces();
+  if (rolling_) {
+    with_stress_ ? stage_pair_contacts<true, true>() : stage_pair_contacts<true, false>();
+    with_stress_ ? stage_wall_contacts<true, true>() : stage_wall_contacts<true, false>();
+  } else {
+    with_stress_ ? stage_pair_contacts<false, true>() : stage_pair_contacts<false, false>();
+    with_stress_ ? stage_wall_contacts<false, true>() : stage_wall_contacts<false, false>();
+  }
+  const long settle_steps = static_cast<long>(std::ceil(scene_.fill.settle_time / dt_));
+  advance(settle_steps);
+  settling_ = false;
+  time_ = 0;
+  step_count_ = 0;
+  // The hold starts moving from its state at t = 0.
+  if (!external_kinematics_) kinematics_ = scene_.motion.at(0.0);
+  reset_wall_load();
+}
+
+CargoObservables CargoModel::observe() const {
+  CargoObservables o;
+  o.time = time_;
+  const std::size_t n = p_.size();
+  double my = 0, mz = 0, ke = 0;
+  int outside = 0;
+  bool finite = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = p_.mass[i];
+    my += m * p_.y[i];
+    mz += m * p_.z[i];
+    ke += 0.5 * m * (p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]) +
+          0.5 * p_.spin[i] * p_.spin[i] / p_.inv_inertia[i];
+    if (!std::isfinite(p_.y[i]) || !std::isfinite(p_.z[i]) || !std::isfinite(p_.vy[i]) ||
+        !std::isfinite(p_.vz[i]) || !std::isfinite(p_.spin[i])) {
+      finite = false;
+    } else if (!geometry_.contains({p_.y[i], p_.z[i]})) {
+      ++outside;
+    }
+  }
+  o.centre_of_gravity = {my / total_mass_, mz / total_mass_};
+  o.kinetic_energy = ke;
+  if (wall_load_.steps > 0) {
+    const double inv = 1.0 / static_cast<double>(wall_load_.steps);
+    o.wall_force = inv * wall_load_.force_sum;
+    o.wall_moment = inv * wall_load_.moment_sum;
+  } else {
+    o.wall_force = last_wall_force_;
+    o.wall_moment = last_wall_moment_;
+  }
+  o.contact_count = active_contacts_;
+  o.max_overlap = max_overlap_;
+  o.particles_outside = outside;
+  o.finite = finite && std::isfinite(ke) && std::isfinite(o.wall_moment);
+  return o;
+}
+
+double CargoModel::contact_potential_energy() const {
+  const ContactDef& cd = scene_.contact;
+  const double E_t = 2.0 * scene_.thickness * cd.effective_modulus;
+  double energy = 0;
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = pair_start_[i]; k < pair_start_[i + 1]; ++k) {
+      const int j = pair_j_[k];
+      const double d = std::hypot(p_.y[j] - p_.y[i], p_.z[j] - p_.z[i]);
+      const double rsum = p_.radius[i] + p_.radius[j];
+      if (d >= rsum) continue;
+      const double kn = E_t * std::min(p_.radius[i], p_.radius[j]) / rsum;
+      const double ks = kn * inv_kappa_;
+      const double overlap = rsum - d;
+      const ContactHistory& h = pair_hist_[k];
+      energy += 0.5 * kn * overlap * overlap + 0.5 * h.shear_force * h.shear_force / ks;
+      if (rolling_) {
+        const double rr = p_.radius[i] * p_.radius[j] / rsum;
+        energy += 0.5 * h.rolling_moment * h.rolling_moment / (ks * rr * rr);
+      }
+    }
+    for (int k = wall_start_[i]; k < wall_start_[i + 1]; ++k) {
+      double cy = 0, cz = 0;
+      if (!closest_point(geometry_.features[wall_k_[k]], p_.y[i], p_.z[i], cy, cz)) continue;
+      const double d = std::hypot(cy - p_.y[i], cz - p_.z[i]);
+      if (d >= p_.radius[i]) continue;
+      const double overlap = p_.radius[i] - d;
+      const ContactHistory& h = wall_hist_[k];
+      energy += 0.5 * kn_wall_ * overlap * overlap + 0.5 * h.shear_force * h.shear_force / ks_wall_;
+      if (rolling_) {
+        energy += 0.5 * h.rolling_moment * h.rolling_moment /
+                  (ks_wall_ * p_.radius[i] * p_.radius[i]);
+      }
+    }
+  }
+  return energy;
+}
+
+void CargoModel::radii_changed() {
+  ParticlesDef pd = scene_.particles;
+  pd.radius_min = *std::min_element(p_.radius.begin(), p_.radius.end());
+  pd.radius_max = *std::max_element(p_.radius.begin(), p_.radius.end());
+  const TimeStepLimits limits =
+      time_step_limits(scene_.contact, pd, scene_.thickness, scene_.time.auto_dt_fraction);
+  if (dt_ > limits.stable_limit) {
+    throw std::runtime_error("particle radii changed so that the time step " + fmt(dt_) +
+                             " s now exceeds the stability limit " + fmt(limits.stable_limit) +
+                             " s");
+  }
+  limits_ = limits;
+  force_rebuild_ = true;
+}
+
+}  // namespace holdwatch::dem

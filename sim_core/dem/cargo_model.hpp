@@ -1,0 +1,207 @@
+// The 2D DEM cargo model of one hold: scene (constant) + state (changes every step).
+//
+// Design notes
+// * Integration is in the hold frame: walls are fixed there and each disk feels rotated gravity
+//   and the fictitious forces of the hull's motion (physics.md 1.3). The motion comes in as
+//   HoldKinematics, from a prescribed function or set from outside (IMU, hull model).
+// * Particles are struct-of-arrays. Pairs come from a Verlet list (cell grid, skin) rebuilt
+//   only when some disk has moved half a skin; contact history (shear force, rolling moment)
+//   lives next to each list entry and is carried over at a rebuild by merging the sorted old and
+//   new lists of each disk, so a contact keeps its history for as long as it is active.
+// * A step is a fixed sequence of named stages; a stage the scene does not need is disabled and
+//   costs nothing. No heap allocation and no I/O happen inside step(): all buffers are sized at
+//   construction (list capacity is derived from the packing bound) and the caller reads the
+//   observables afterwards.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sim_core/dem/cargo_scene.hpp"
+#include "sim_core/dem/hold_geometry.hpp"
+#include "sim_core/dem/hold_motion.hpp"
+
+namespace holdwatch::dem {
+
+/// Per-particle state, struct-of-arrays; every array has one entry per particle.
+struct ParticleArrays {
+  std::vector<double> y, z;           ///< position, hold frame [m]
+  std::vector<double> vy, vz;         ///< velocity relative to the hold [m/s]
+  std::vector<double> spin;           ///< angular velocity relative to the hold [rad/s]
+  std::vector<double> fy, fz;         ///< force accumulator [N]
+  std::vector<double> torque;         ///< torque accumulator [N m]
+  std::vector<double> radius;         ///< [m]
+  std::vector<double> mass;           ///< [kg]
+  std::vector<double> inv_mass;       ///< [1/kg]
+  std::vector<double> inv_inertia;    ///< [1/(kg m^2)], disk I = m r^2 / 2
+  std::vector<double> friction;       ///< mu of this particle [-]
+  std::vector<double> rolling_friction;  ///< mu_r of this particle [-]
+  std::vector<double> moisture;       ///< MC at fill, wet basis [-]
+  /// Sum over contacts of (contact force x branch vector), compression positive [N m]:
+  /// filled only when particle stress is requested (liquefaction). Components yy, yz, zy, zz.
+  std::vector<double> stress_yy, stress_yz, stress_zy, stress_zz;
+
+  std::size_t size() const { return y.size(); }
+  void resize(std::size_t n, bool with_stress);
+};
+
+/// Contact history of a list entry.
+struct ContactHistory {
+  double shear_force = 0;     ///< linear shear force along the contact tangent [N]
+  double rolling_moment = 0;  ///< rolling-resistance moment [N m]
+  std::uint8_t touching = 0;  ///< 1 while the contact is active
+};
+
+/// What the caller reads after a step or over an output interval.
+struct CargoObservables {
+  double time = 0;                 ///< [s]
+  Vec2 centre_of_gravity;          ///< cargo CoG, hold frame [m]
+  Vec2 wall_force;                 ///< force of the cargo on the walls, hold frame [N]
+  double wall_moment = 0;          ///< its moment about the roll axis (+x) [N m]
+  double kinetic_energy = 0;       ///< translation + spin relative to the hold [J]
+  int contact_count = 0;           ///< active particle-particle + particle-wall contacts
+  double max_overlap = 0;          ///< largest overlap / diameter of the smaller disk [-]
+  int particles_outside = 0;       ///< disks whose centre left the hold polygon
+  bool finite = true;              ///< false when any state value became NaN or inf
+};
+
+/// Running means of the wall load over an output interval.
+struct WallLoadAccumulator {
+  Vec2 force_sum;
+  double moment_sum = 0;
+  long steps = 0;
+};
+
+enum class StageId : int {
+  kKinematics = 0,   ///< hold motion at the new time
+  kDrift,            ///< half kick + drift (velocity Verlet)
+  kNeighbours,       ///< Verlet list check and rebuild
+  kBodyForces,       ///< gravity and fictitious forces in the hold frame
+  kPairContacts,     ///< particle-particle contact law
+  kWallContacts,     ///< particle-wall contact law, wall load
+  kKick,             ///< second half kick
+  kCount
+};
+
+struct Stage {
+  const char* name = "";
+  bool enabled = true;
+  double seconds = 0;  ///< accumulated wall time when profiling is on [s]
+};
+
+class CargoModel {
+ public:
+  /// Builds, fills and (if fill.settle_time > 0) settles the cargo. Throws std::invalid_argument
+  /// with the reason when the scene is inconsistent (particles do not fit, dt above the stable
+  /// limit, bad geometry).
+  explicit CargoModel(const CargoSceneDef& scene, bool with_particle_stress = false);
+
+  /// Advances one time step. Allocation-free.
+  void step();
+  /// Advances n steps.
+  void advance(long n);
+
+  /// Hold motion: prescribed from the scene (default) or set from outside before each step.
+  void use_external_kinematics(bool external) { external_kinematics_ = external; }
+  void set_kinematics(const HoldKinematics& k) { kinematics_ = k; }
+  const HoldKinematics& kinematics() const { return kinematics_; }
+
+  /// Observables now; the wall load is the mean since the last call to reset_wall_load().
+  CargoObservables observe() const;
+  void reset_wall_load() { wall_load_ = {}; }
+  /// Instantaneous wall load of the last step.
+  Vec2 last_wall_force() const { return last_wall_force_; }
+  double last_wall_moment() const { return last_wall_moment_; }
+
+  /// Elastic energy stored in the contact springs [J] (for energy checks).
+  double contact_potential_energy() const;
+
+  /// Notify a change of radii (liquefaction): re-checks the time step and forces a list rebuild.
+  void radii_changed();
+
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  long step_count() const { return step_count_; }
+  const TimeStepLimits& limits() const { return limits_; }
+  const CargoSceneDef& scene() const { return scene_; }
+  const HoldGeometry& geometry() const { return geometry_; }
+  const ParticleArrays& particles() const { return p_; }
+  ParticleArrays& mutable_particles() { return p_; }
+  double total_mass() const { return total_mass_; }
+  long neighbour_rebuilds() const { return rebuilds_; }
+  /// Number of list entries (pairs within cutoff) and active pair contacts.
+  std::size_t pair_entries() const { return pair_count_; }
+
+  const std::array<Stage, static_cast<int>(StageId::kCount)>& stages() const { return stages_; }
+  void set_profiling(bool on) { profiling_ = on; }
+
+ private:
+  void fill();
+  void build_cells();
+  void rebuild_neighbours();
+  bool needs_rebuild() const;
+  void stage_kinematics();
+  void stage_drift();
+  void stage_body_forces();
+  template <bool kRolling, bool kStress>
+  void stage_pair_contacts();
+  template <bool kRolling, bool kStress>
+  void stage_wall_contacts();
+  void stage_kick();
+  void settle();
+
+  CargoSceneDef scene_;
+  HoldGeometry geometry_;
+  TimeStepLimits limits_;
+  double dt_ = 0;
+  double time_ = 0;
+  long step_count_ = 0;
+  double total_mass_ = 0;
+  bool with_stress_ = false;
+  bool rolling_ = false;
+  bool external_kinematics_ = false;
+  bool settling_ = false;
+  bool profiling_ = false;
+  HoldKinematics kinematics_;
+
+  ParticleArrays p_;
+
+  // Contact law constants.
+  double kn_wall_ = 0, ks_wall_ = 0;
+  double inv_kappa_ = 0;
+
+  // Verlet list (CSR per particle i: entries j > i) and its history; *_old_ for the merge.
+  double skin_ = 0;
+  double cutoff_extra_ = 0;
+  std::vector<double> y_ref_, z_ref_;  ///< positions at the last rebuild
+  std::vector<int> pair_start_, pair_j_;
+  std::vector<ContactHistory> pair_hist_;
+  std::vector<int> pair_start_old_, pair_j_old_;
+  std::vector<ContactHistory> pair_hist_old_;
+  std::size_t pair_count_ = 0;
+  std::vector<int> wall_start_, wall_k_;
+  std::vector<ContactHistory> wall_hist_;
+  std::vector<int> wall_start_old_, wall_k_old_;
+  std::vector<ContactHistory> wall_hist_old_;
+  std::size_t wall_count_ = 0;
+  long rebuilds_ = 0;
+  bool force_rebuild_ = true;
+
+  // Cell grid over the hold's bounding box.
+  double cell_size_ = 0;
+  int cells_y_ = 0, cells_z_ = 0;
+  std::vector<int> cell_start_, cell_particles_, particle_cell_;
+  std::vector<int> cell_cursor_;
+
+  // Per-step outputs.
+  Vec2 last_wall_force_;
+  double last_wall_moment_ = 0;
+  WallLoadAccumulator wall_load_;
+  int active_contacts_ = 0;
+  double max_overlap_ = 0;
+
+  std::array<Stage, static_cast<int>(StageId::kCount)> stages_;
+};
+
+}  // namespace holdwatch::dem

@@ -353,24 +353,15 @@ void CargoModel::stage_drift() {
 }
 
 void CargoModel::stage_body_forces() {
-  // Hold-frame acceleration of a free point (physics.md 1.3): R^T g - R^T a_O - alpha x r
-  // + omega^2 r - 2 omega x v; spin feels -I alpha.
-  const HoldKinematics& k = kinematics_;
-  const double c = std::cos(k.roll), s = std::sin(k.roll);
-  const double g = scene_.gravity;
-  // R^T (a_world) with R rotating hull (y, z) into the world by phi.
-  const double gy = -g * s, gz = -g * c;
-  const double ay = c * k.origin_acceleration.y + s * k.origin_acceleration.z;
-  const double az = -s * k.origin_acceleration.y + c * k.origin_acceleration.z;
-  const double uy = gy - ay, uz = gz - az;
-  const double w = k.roll_rate, w2 = w * w, alpha = k.roll_acceleration;
+  const HoldFrameField field = hold_frame_field(kinematics_, scene_.gravity);
   const std::size_t n = p_.size();
   for (std::size_t i = 0; i < n; ++i) {
     const double m = p_.mass[i];
-    const double y = p_.y[i], z = p_.z[i];
-    p_.fy[i] = m * (uy + alpha * z + w2 * y + 2.0 * w * p_.vz[i]);
-    p_.fz[i] = m * (uz - alpha * y + w2 * z - 2.0 * w * p_.vy[i]);
-    p_.torque[i] = -alpha / p_.inv_inertia[i];
+    const Vec2 a = hold_frame_acceleration(field, {p_.y[i], p_.z[i]}, {p_.vy[i], p_.vz[i]});
+    p_.fy[i] = m * a.y;
+    p_.fz[i] = m * a.z;
+    // The spin relative to the hold feels the hull's angular acceleration: -I alpha.
+    p_.torque[i] = -field.acceleration / p_.inv_inertia[i];
   }
   if (with_stress_) {
     std::fill(p_.stress_yy.begin(), p_.stress_yy.end(), 0.0);

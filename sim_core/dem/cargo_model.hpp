@@ -127,7 +127,11 @@ class CargoModel {
   const CargoSceneDef& scene() const { return scene_; }
   const HoldGeometry& geometry() const { return geometry_; }
   const ParticleArrays& particles() const { return p_; }
-  ParticleArrays& mutable_particles() { return p_; }
+  /// Direct access for tests and state transfer; the next step rebuilds the neighbour lists.
+  ParticleArrays& mutable_particles() {
+    force_rebuild_ = true;
+    return p_;
+  }
   double total_mass() const { return total_mass_; }
   long neighbour_rebuilds() const { return rebuilds_; }
   /// Number of list entries (pairs within cutoff) and active pair contacts.

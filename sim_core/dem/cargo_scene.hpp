@@ -78,11 +78,11 @@ struct CargoSceneDef {
 
 /// The time-step limits of a scene.
 struct TimeStepLimits {
-  double stiffest_mode_frequency = 0;  ///< omega_max of a single contact [rad/s]
+  double stiffest_mode_frequency = 0;  ///< omega_max over the contact modes [rad/s]
   double contact_duration = 0;         ///< t_c = pi / omega_max [s]
   double stable_limit = 0;             ///< largest dt accepted [s]
   double automatic = 0;                ///< dt used when none is requested [s]
-  const char* stiffest_mode = "";      ///< which contact mode sets the limit
+  const char* stiffest_mode = "";      ///< the mode whose (damped) bound sets the limit
 };
 
 /// Computes the limits from the lightest particle and the stiffest contact (physics.md 1.2).

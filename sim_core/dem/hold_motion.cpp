@@ -79,6 +79,15 @@ HoldKinematics PrescribedMotion::at(double t) const {
   return k;
 }
 
+HoldFrameField hold_frame_field(const HoldKinematics& k, double gravity) {
+  const double c = std::cos(k.roll), s = std::sin(k.roll);
+  // R rotates hull (y, z) into the world by phi; R^T brings world vectors into the hull frame.
+  const double gy = -gravity * s, gz = -gravity * c;
+  const double ay = c * k.origin_acceleration.y + s * k.origin_acceleration.z;
+  const double az = -s * k.origin_acceleration.y + c * k.origin_acceleration.z;
+  return {{gy - ay, gz - az}, k.roll_rate, k.roll_acceleration};
+}
+
 void validate_time_series(const MotionTimeSeries& s) {
   const std::size_t n = s.time.size();
   const auto check_column = [n](const std::vector<double>& c, const char* name) {

@@ -58,6 +58,24 @@ struct PrescribedMotion {
   HoldKinematics at(double t) const;
 };
 
+/// Frame terms shared by every particle at one instant (hold frame).
+struct HoldFrameField {
+  Vec2 uniform;          ///< R^T g - R^T a_O [m/s^2]
+  double rate = 0;       ///< omega [rad/s]
+  double acceleration = 0;  ///< alpha [rad/s^2]
+};
+
+HoldFrameField hold_frame_field(const HoldKinematics& k, double gravity);
+
+/// Acceleration that a free point at r moving with v relative to the hold feels in the hold
+/// frame: rotated gravity, minus the origin's acceleration, Euler, centrifugal and Coriolis terms
+/// (physics.md 1.3). A point at rest in the hold needs exactly minus this from the walls.
+inline Vec2 hold_frame_acceleration(const HoldFrameField& f, Vec2 r, Vec2 v) {
+  const double w = f.rate, w2 = w * w, a = f.acceleration;
+  return {f.uniform.y + a * r.z + w2 * r.y + 2.0 * w * v.z,
+          f.uniform.z - a * r.y + w2 * r.z - 2.0 * w * v.y};
+}
+
 /// Throws std::invalid_argument naming the field when the series is malformed.
 void validate_time_series(const MotionTimeSeries& series);
 

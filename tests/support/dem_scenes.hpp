@@ -1,0 +1,61 @@
+// Scene builders shared by the DEM tests (and usable by benchmarks): small, explicit scenes.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "sim_core/dem/cargo_model.hpp"
+
+namespace holdwatch::testing {
+
+/// The V1 container (0.5 m x 0.5 m, floor at z = 0) with n disks of radius r.
+inline dem::CargoSceneDef box_scene(int n, double r, double friction = 0.8,
+                                    double rolling_friction = 0.6) {
+  dem::CargoSceneDef s;
+  s.hold_polygon = dem::rectangle_polygon(0.5, 0.5, 0.0, 0.0);
+  s.particles.count = n;
+  s.particles.radius_min = s.particles.radius_max = r;
+  s.layers[0].friction = friction;
+  s.layers[0].rolling_friction = rolling_friction;
+  s.fill.settle_time = 0.5;
+  s.fill.spacing_factor = 1.02;
+  return s;
+}
+
+/// One disk of radius r in a box of the given width (floor at z = 0), nothing else.
+inline dem::CargoSceneDef single_disk_scene(double r, double width, double height) {
+  dem::CargoSceneDef s;
+  s.hold_polygon = dem::rectangle_polygon(width, height, 0.0, 0.0);
+  s.particles.count = 1;
+  s.particles.radius_min = s.particles.radius_max = r;
+  s.fill.settle_time = 0;
+  s.fill.jitter = 0;
+  // A peak fill puts the single disk at the lowest site nearest y = 0.
+  s.fill.shape = dem::FillShape::kPeak;
+  s.fill.peak_y = 0.0;
+  return s;
+}
+
+/// FNV-1a over the bytes of every particle's position, velocity and spin.
+inline std::uint64_t state_hash(const dem::CargoModel& m) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    for (int b = 0; b < 8; ++b) {
+      h ^= (bits >> (8 * b)) & 0xFF;
+      h *= 1099511628211ULL;
+    }
+  };
+  const dem::ParticleArrays& p = m.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    mix(p.y[i]);
+    mix(p.z[i]);
+    mix(p.vy[i]);
+    mix(p.vz[i]);
+    mix(p.spin[i]);
+  }
+  return h;
+}
+
+}  // namespace holdwatch::testing

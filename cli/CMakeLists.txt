@@ -7,6 +7,7 @@ if(TARGET holdwatch_nodes)
   target_link_libraries(holdwatch_cli_lib PUBLIC holdwatch_nodes)
   target_compile_definitions(holdwatch_cli_lib PUBLIC HOLDWATCH_HAVE_NODES=1)
 endif()
+target_compile_definitions(holdwatch_cli_lib PRIVATE HOLDWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 holdwatch_project_target(holdwatch_cli_lib)
 
 add_executable(holdwatch holdwatch_main.cpp)

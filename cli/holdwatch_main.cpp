@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/validation_reports.hpp"
 
 namespace {
 
@@ -11,7 +12,8 @@ void usage(std::ostream& out) {
          "commands:\n"
          "  run <scene.yaml> [--out DIR] [--set key.path=value]...  run a scene, write\n"
          "        DIR/timeseries.csv, DIR/plot.png and DIR/snapshots/\n"
-         "  validate <scene.yaml> [--set key.path=value]...         check a scene without running\n";
+         "  validate <scene.yaml> [--set key.path=value]...         check a scene without running\n"
+         "  report v1|v2|v3 [--out DIR] [--duration S]              validation reports (CSV + plot)\n";
 }
 
 }  // namespace
@@ -25,6 +27,7 @@ int main(int argc, char** argv) {
   const holdwatch::cli::Args args(argv + 2, argv + argc);
   if (command == "run") return holdwatch::cli::run_command(args);
   if (command == "validate") return holdwatch::cli::validate_command(args);
+  if (command == "report") return holdwatch::cli::report_command(args);
   std::cerr << "holdwatch: unknown command '" << command << "'\n";
   usage(std::cerr);
   return 1;

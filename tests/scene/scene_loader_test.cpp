@@ -1,0 +1,170 @@
+// Scene files: every shipped scene loads; every kind of bad file gets its own clear message
+// naming the file, the key path and the reason.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "scene/scene.hpp"
+#include "scene/scene_error.hpp"
+
+namespace holdwatch::scene {
+namespace {
+
+const std::string kSourceDir = HOLDWATCH_SOURCE_DIR;
+
+// A small valid scene; tests break one thing at a time.
+const char* kGood = R"(
+name: good
+hold: {shape: rectangle, width_m: 0.5, height_m: 0.5}
+cargo:
+  particles: {count: 100, radius_m: 0.01}
+  layers:
+    - {mass_fraction: 1.0, moisture_content: 0.3}
+motion:
+  type: prescribed
+  sway: {amplitude_m: 0.1, frequency_hz: 0.5}
+time: {duration_s: 1.0, dt_s: 1.0e-4}
+)";
+
+// Expects a SceneError at `key_path` whose reason contains `reason_part`.
+void expect_error(const std::string& yaml, const std::string& key_path, const std::string& reason_part,
+                  const std::vector<Override>& overrides = {}) {
+  try {
+    load_scene_text(yaml, "bad.yaml", overrides);
+    FAIL() << "expected an error at " << key_path;
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), "bad.yaml");
+    EXPECT_EQ(e.key_path(), key_path) << e.what();
+    EXPECT_NE(e.reason().find(reason_part), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.yaml: " + key_path), std::string::npos);
+  }
+}
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+TEST(SceneLoader, GoodSceneLoads) {
+  const Scene s = load_scene_text(kGood, "good.yaml");
+  ASSERT_TRUE(s.cargo);
+  EXPECT_EQ(s.cargo->particles.count, 100);
+  EXPECT_DOUBLE_EQ(*s.cargo->time.dt, 1e-4);
+  EXPECT_DOUBLE_EQ(s.cargo->motion.sway.amplitude, 0.1);
+}
+
+TEST(SceneLoader, UnknownKey) { expect_error(with("count: 100", "count: 100, colour: red"), "cargo.particles.colour", "unknown key"); }
+TEST(SceneLoader, UnknownTopLevelKey) { expect_error(std::string(kGood) + "waves_please: 1\n", "waves_please", "unknown key"); }
+TEST(SceneLoader, WrongType) { expect_error(with("count: 100", "count: many"), "cargo.particles.count", "integer"); }
+TEST(SceneLoader, WrongTypeMap) { expect_error(with("time: {duration_s: 1.0, dt_s: 1.0e-4}", "time: 5"), "time", "mapping"); }
+TEST(SceneLoader, NotANumber) { expect_error(with("radius_m: 0.01", "radius_m: .nan"), "cargo.particles.radius_m", "finite"); }
+TEST(SceneLoader, Infinite) { expect_error(with("amplitude_m: 0.1", "amplitude_m: .inf"), "motion.sway.amplitude_m", "finite"); }
+TEST(SceneLoader, OutOfRange) { expect_error(with("radius_m: 0.01", "radius_m: -0.01"), "cargo.particles.radius_m", "must be > 0"); }
+TEST(SceneLoader, OutOfRangeMoisture) { expect_error(with("moisture_content: 0.3", "moisture_content: 1.5"), "cargo.layers[0].moisture_content", "<= 0.99"); }
+TEST(SceneLoader, BadChoice) { expect_error(with("shape: rectangle", "shape: circle"), "hold.shape", "one of rectangle, bulk_carrier_section, polygon"); }
+TEST(SceneLoader, MissingRequired) { expect_error(with("width_m: 0.5, ", ""), "hold.width_m", "is required"); }
+TEST(SceneLoader, ParticlesDoNotFit) { expect_error(with("count: 100", "count: 2000"), "cargo.particles.count", "the hold has"); }
+TEST(SceneLoader, UnstableTimeStep) { expect_error(with("dt_s: 1.0e-4", "dt_s: 5.0e-3"), "time.dt_s", "exceeds the stability limit"); }
+TEST(SceneLoader, LayersMustAddUp) {
+  expect_error(with("- {mass_fraction: 1.0, moisture_content: 0.3}", "- {mass_fraction: 0.5, moisture_content: 0.3}"),
+               "cargo.layers", "add up to 1");
+}
+TEST(SceneLoader, CrossingPolygon) {
+  expect_error(with("{shape: rectangle, width_m: 0.5, height_m: 0.5}",
+                    "{shape: polygon, points_m: [[0, 0], [1, 1], [1, 0], [0, 1]]}"),
+               "hold.points_m", "cross");
+}
+TEST(SceneLoader, InconsistentBulkCarrierSection) {
+  expect_error(with("{shape: rectangle, width_m: 0.5, height_m: 0.5}",
+                    "{shape: bulk_carrier_section, breadth_m: 20, hopper_width_m: 12}"),
+               "hold.hopper_width_m", "breadth_m / 2");
+}
+TEST(SceneLoader, MotionPartsNeedPrescribed) { expect_error(with("type: prescribed", "type: none"), "motion.sway", "type: prescribed"); }
+TEST(SceneLoader, AmplitudeWithoutFrequency) { expect_error(with("frequency_hz: 0.5", "frequency_hz: 0"), "motion.sway.frequency_hz", "> 0"); }
+TEST(SceneLoader, InvalidYaml) { expect_error("cargo: [unclosed", "", "not valid YAML"); }
+TEST(SceneLoader, NotAMapping) { expect_error("- just\n- a list\n", "", "YAML mapping"); }
+TEST(SceneLoader, MissingFileNamesIt) {
+  try {
+    load_scene("/nonexistent/scene.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.yaml"), std::string::npos);
+  }
+}
+
+TEST(SceneLoader, TimeSeriesFileProblemsNameTheFileAndLine) {
+  const auto dir = std::filesystem::temp_directory_path() / "holdwatch_scene_test";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream(dir / "backwards.csv") << "t_s,sway_m,heave_m,roll_rad\n0,0,0,0\n1,0,0,0.1\n0.5,0,0,0\n";
+    std::ofstream(dir / "garbage.csv") << "t_s,sway_m,heave_m,roll_rad\n0,0,0,0\n1,x,0,0\n";
+  }
+  const std::string base = with("sway: {amplitude_m: 0.1, frequency_hz: 0.5}", "time_series: {file: FILE}");
+  const auto scene_for = [&](const std::string& f) {
+    std::string s = base;
+    return s.replace(s.find("FILE"), 4, f);
+  };
+  const std::string file = (dir / "scene.yaml").string();
+  const auto message = [&](const std::string& f) {
+    try {
+      load_scene_text(scene_for(f), file);
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.key_path(), "motion.time_series.file");
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("backwards.csv").find("increase strictly"), std::string::npos);
+  EXPECT_NE(message("garbage.csv").find("line 3 column sway_m"), std::string::npos);
+  EXPECT_NE(message("missing.csv").find("cannot open"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SceneLoader, OverridesReplaceAndAddKeys) {
+  const Scene s = load_scene_text(kGood, "good.yaml",
+                                  {parse_override("cargo.particles.count=50"),
+                                   parse_override("cargo.fill.seed=3")});
+  EXPECT_EQ(s.cargo->particles.count, 50);
+  EXPECT_EQ(s.cargo->fill.seed, 3u);
+  expect_error(kGood, "cargo.particles.count", "integer", {parse_override("cargo.particles.count=lots")});
+  EXPECT_THROW(parse_override("no_equals_sign"), std::invalid_argument);
+}
+
+TEST(SceneLoader, EveryShippedSceneLoads) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kSourceDir + "/launch_configs/scenes")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(load_scene(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 8);
+}
+
+TEST(SceneLoader, TemplateDocumentsEveryKeyTheLoaderReads) {
+  std::ifstream in(kSourceDir + "/launch_configs/scene_template.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string tmpl = ss.str();
+  std::set<std::string> keys = load_scene(kSourceDir + "/launch_configs/scene_template.yaml").keys_read;
+  for (const auto& entry : std::filesystem::directory_iterator(kSourceDir + "/launch_configs/scenes")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Scene s = load_scene(entry.path().string());
+    keys.insert(s.keys_read.begin(), s.keys_read.end());
+  }
+  // Alternatives the shipped scenes do not use but the template documents as comments.
+  for (const char* k : {"hold.breadth_m", "hold.points_m", "cargo.particles.radius_min_m"}) keys.insert(k);
+  for (std::string key : keys) {
+    key = std::regex_replace(key, std::regex("\\[[0-9]+\\]"), "");
+    const std::string leaf = key.substr(key.rfind('.') + 1);
+    EXPECT_NE(tmpl.find(leaf + ":"), std::string::npos) << "template lacks " << key;
+  }
+}
+
+}  // namespace
+}  // namespace holdwatch::scene

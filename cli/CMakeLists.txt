@@ -1,5 +1,11 @@
 file(GLOB CLI_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM CLI_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/holdwatch_main.cpp)
+# Until the command line has sources (and its scene dependency exists), configure without it.
+if(NOT CLI_LIB_SOURCES OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/holdwatch_main.cpp
+   OR NOT TARGET holdwatch_scene)
+  message(STATUS "cli/: no sources yet, holdwatch_cli_lib and holdwatch not built")
+  return()
+endif()
 add_library(holdwatch_cli_lib STATIC ${CLI_LIB_SOURCES})
 target_include_directories(holdwatch_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holdwatch_cli_lib PUBLIC holdwatch_scene)

@@ -1,5 +1,10 @@
 # Scene YAML loading and validation (yaml-cpp) -> sim_core definitions.
 file(GLOB_RECURSE SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Until the scene loader has sources, configure the rest of the tree without it.
+if(NOT SCENE_SOURCES)
+  message(STATUS "scene/: no sources yet, holdwatch_scene not built")
+  return()
+endif()
 add_library(holdwatch_scene STATIC ${SCENE_SOURCES})
 target_include_directories(holdwatch_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holdwatch_scene PUBLIC holdwatch_sim_core yaml-cpp)

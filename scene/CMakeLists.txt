@@ -1,5 +1,9 @@
 # Scene YAML loading and validation (yaml-cpp) -> sim_core definitions.
 file(GLOB_RECURSE SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Branches without scene code yet still configure; the target appears with its first source.
+if(NOT SCENE_SOURCES)
+  return()
+endif()
 add_library(holdwatch_scene STATIC ${SCENE_SOURCES})
 target_include_directories(holdwatch_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holdwatch_scene PUBLIC holdwatch_sim_core yaml-cpp)

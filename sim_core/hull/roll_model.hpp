@@ -1,0 +1,149 @@
+// Nonlinear single-degree-of-freedom roll of the hull, coupled to a cargo model.
+//
+//   (I44 + A44) phi'' + B1 phi' + B2 phi' |phi'| + Delta g (GZ(phi) + y_G cos phi)
+//       = M_wave(t) + M_cargo(t)
+//
+// phi [rad] is the REP-103 roll (positive = starboard down), about the roll axis at the hull
+// frame origin. y_G is a transverse offset of the ship's CoG (port positive), zero for an
+// upright ship.
+//
+// Coupling (staggered, explicit, "hull leads"): over each coupling step [t_n, t_n + h]
+//   1. the hull integrates with RK4, M_wave sampled at t_n, t_n + h/2, t_n + h and the cargo
+//      moment held at M_n, the value the cargo model reported at t_n (zero-order hold);
+//   2. step() returns a RollInterval; the cargo model samples it at its own sub-steps (a quintic
+//      Hermite through phi, phi', phi'' at both ends, so the hold motion is C2 across steps);
+//   3. the cargo model reports M_{n+1} at t_n + h and the loop repeats.
+// The cargo moment thus lags by one coupling step. The cargo's own inertial reaction
+// (-I_c phi'') would make this lag unstable once the cargo roll inertia approaches the hull's
+// (the added-mass instability of partitioned schemes). The cargo_inertia_hint I_h removes that:
+// the hull integrates with (I44 + A44 + I_h) phi'' on the left and M_n + I_h phi''_n held on the
+// right, so the inertial part of a rigid cargo is treated implicitly and only its remaining
+// (gravity, sloshing) part lags. I_h = 0 gives the plain scheme; I_h = the cargo's rigid roll
+// inertia about the roll axis (ship scale) is the recommended value. It changes nothing when
+// the cargo moment is truly -I_h phi'' + G(phi).
+//
+// Events: capsize (|phi| past the angle of vanishing stability on that side) and divergence
+// (non-finite input or state) are flags on RollState read after each step; nothing throws in
+// a step. After capsize the physics continues (the GZ curve is defined for all angles and
+// holds the ship upside down); after divergence the state is frozen at its last finite value.
+#pragma once
+
+#include "sim_core/stability/gz_curve.hpp"
+#include "sim_core/waves/roll_excitation.hpp"
+
+namespace holdwatch::hull {
+
+/// Physical roll coefficients.
+struct RollCoefficients {
+  double displacement = 0.0;       ///< Delta, the ship's mass displacement [kg]
+  double roll_inertia = 0.0;       ///< I44 about the roll axis, of the masses the hull model
+                                   ///< carries (exclude cargo simulated separately) [kg m^2]
+  double added_inertia = 0.0;      ///< A44 hydrodynamic added inertia [kg m^2]
+  double linear_damping = 0.0;     ///< B1 [N m s / rad]
+  double quadratic_damping = 0.0;  ///< B2 [N m s^2 / rad^2]
+  double cog_offset_y = 0.0;       ///< y_G transverse CoG offset, port positive [m]
+};
+
+/// Roll parameters in the form a scene or sea trial gives them.
+struct NaturalRollDef {
+  double displacement = 0.0;        ///< Delta [kg]
+  double gm = 0.0;                  ///< GM0 [m] (> 0)
+  double natural_frequency = 0.0;   ///< w_n [rad/s] (> 0)
+  double damping_ratio = 0.0;       ///< zeta = B1 / (2 w_n (I44 + A44)) [-]
+  double quadratic_damping_ratio = 0.0;  ///< B2 / (I44 + A44) [1/rad]
+  double added_inertia_ratio = 0.0;      ///< A44 / I44 [-]
+};
+
+/// w_n = sqrt(Delta g GM / (I44 + A44)) gives I44 + A44 = Delta g GM / w_n^2, split by the
+/// added-inertia ratio; B1 = 2 zeta w_n (I44 + A44); B2 = ratio (I44 + A44).
+/// Throws std::invalid_argument for Delta, GM or w_n <= 0 or negative ratios.
+RollCoefficients coefficients_from_natural(const NaturalRollDef& def);
+/// w_n [rad/s] for a given GM [m]; 0 if GM <= 0 or the inertia is 0.
+double natural_frequency(const RollCoefficients& c, double gm);
+/// zeta [-] for a given GM [m]; 0 if w_n is 0.
+double damping_ratio(const RollCoefficients& c, double gm);
+
+/// Hull motion handed to the cargo model (hold frame origin on the roll axis).
+struct RollKinematics {
+  double time = 0.0;           ///< t [s]
+  double roll = 0.0;           ///< phi [rad]
+  double roll_rate = 0.0;      ///< phi' [rad/s]
+  double roll_accel = 0.0;     ///< phi'' [rad/s^2]
+  double sway_accel = 0.0;     ///< hold-origin acceleration along hull y [m/s^2]; 0 in this
+                               ///< roll-only model, for a caller with sway (e.g. an IMU)
+  double heave_accel = 0.0;    ///< along hull z [m/s^2]; 0 here, as sway_accel
+};
+
+/// Roll state, changed by every step.
+struct RollState {
+  double time = 0.0;        ///< t [s]
+  double roll = 0.0;        ///< phi [rad] (not wrapped: a capsized ship may pass pi)
+  double roll_rate = 0.0;   ///< phi' [rad/s]
+  double roll_accel = 0.0;  ///< phi'' at time [rad/s^2], with the moments of the last step
+  double max_abs_roll = 0.0;  ///< largest |phi| so far [rad]
+  bool capsized = false;    ///< |phi| has passed the angle of vanishing stability
+  double capsize_time = 0.0;  ///< end of the step in which it first did [s]
+  bool diverged = false;    ///< a non-finite input or state; the state is frozen
+};
+
+/// M_wave at the three RK4 stage times of one step [N m].
+struct WaveMomentSamples {
+  double start = 0.0;  ///< at t_n
+  double mid = 0.0;    ///< at t_n + h/2
+  double end = 0.0;    ///< at t_n + h
+};
+
+/// The motion over one coupling step, to be sampled by the cargo model at its sub-steps.
+struct RollInterval {
+  RollKinematics start;  ///< at t_n
+  RollKinematics end;    ///< at t_n + h
+  bool capsized_now = false;  ///< capsize happened in this step (event)
+  /// Quintic Hermite through roll, rate and accel at both ends; time clamped to the interval.
+  RollKinematics sample(double time) const;
+};
+
+class RollModel {
+ public:
+  /// Throws std::invalid_argument for Delta <= 0, a non-positive total inertia or negative
+  /// damping or cargo_inertia_hint [kg m^2].
+  RollModel(const RollCoefficients& coefficients, const stability::GzCurve& gz,
+            double cargo_inertia_hint = 0.0);
+
+  /// A state at rest-consistent acceleration: phi'' from the equation at time with the given
+  /// moments [N m].
+  RollState initial_state(double roll, double roll_rate, double time = 0.0,
+                          double wave_moment = 0.0, double cargo_moment = 0.0) const;
+
+  /// Advances state by h [s] (> 0) with the cargo moment [N m] the cargo model reported at
+  /// state.time, held over the step. No allocation; never throws.
+  RollInterval step(RollState& state, double h, const WaveMomentSamples& wave,
+                    double cargo_moment) const;
+  /// As above with M_wave from a beam-sea excitation (nullptr: calm water).
+  RollInterval step(RollState& state, double h, const waves::BeamSeaRollExcitation* wave,
+                    double cargo_moment) const;
+
+  /// Delta g (GZ(phi) + y_G cos phi) [N m].
+  double restoring_moment(double roll) const;
+  /// phi'' [rad/s^2] for phi, phi' and the total external moment [N m] (no inertia hint).
+  double acceleration(double roll, double roll_rate, double external_moment) const;
+  /// Angle of vanishing stability on the positive / negative side, as magnitudes [rad].
+  double vanishing_angle_positive() const { return vanish_pos_; }
+  double vanishing_angle_negative() const { return vanish_neg_; }
+
+  static RollKinematics kinematics(const RollState& s);
+  const RollCoefficients& coefficients() const { return c_; }
+  const stability::GzCurve& gz() const { return gz_; }
+  double cargo_inertia_hint() const { return inertia_hint_; }
+
+ private:
+  double accel_with_hint(double roll, double roll_rate, double moment) const;
+
+  RollCoefficients c_;
+  stability::GzCurve gz_;
+  double inertia_hint_ = 0.0;
+  double weight_ = 0.0;  // Delta g [N]
+  double vanish_pos_ = 0.0;
+  double vanish_neg_ = 0.0;
+};
+
+}  // namespace holdwatch::hull

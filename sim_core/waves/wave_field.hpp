@@ -12,7 +12,8 @@
 // holdwatch::Random), a_i = sqrt(2 S(w_i) Delta w_i) with Delta w_i that bin's width, and a
 // uniform random phase. Equal spacing would repeat the record after 2 pi / Delta w (~20 min
 // for 300 components at T_p = 10 s); with jittered frequencies there is no common period and
-// the autocorrelation stays at the 1/sqrt(N_eff) noise level over a 24 h voyage (tested).
+// the autocorrelation stays at the 1/sqrt(N_eff) noise level over a 24 h voyage (worst
+// |R(tau)|/R(0) for 10 min < tau < 24 h is 0.31-0.36 over seeds for N = 300; tested < 0.5).
 // Default N = 300.
 //
 // Hull use: for beam seas x_w is the hull's +y axis (waves travelling from starboard to port)

@@ -17,7 +17,8 @@ double wrap_angle(double phi) {
 
 // Grid segment index and fraction for phi in [0, pi].
 void locate(double phi, int& i, double& f) {
-  const double x = std::clamp(phi, 0.0, kPi) / kGridStep;
+  // NaN maps to 0 so that the cast below stays defined.
+  const double x = phi > 0.0 ? std::min(phi, kPi) / kGridStep : 0.0;
   i = std::min(static_cast<int>(x), kGridCount - 2);
   f = x - i;
 }
@@ -50,7 +51,9 @@ GridArray grid_cumulative(const GridArray& values) {
   return c;
 }
 
-GzCurve::GzCurve() { finish(); }
+GzCurve::GzCurve() {
+  finish();
+}
 
 GzCurve GzCurve::from_table(const std::vector<double>& heel, const std::vector<double>& gz,
                             double gm0) {
@@ -123,6 +126,7 @@ GzCurve GzCurve::with_kg_shift(double dkg) const {
 }
 
 double GzCurve::gz(double phi) const {
+  if (!std::isfinite(phi)) return std::numeric_limits<double>::quiet_NaN();
   const double w = wrap_angle(phi);
   const double v = grid_value(gz_, std::abs(w));
   return w < 0.0 ? -v : v;

@@ -21,11 +21,15 @@
 
 namespace holdwatch::stability {
 
-constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
-constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+constexpr double deg_to_rad(double deg) {
+  return deg * kPi / 180.0;
+}
+constexpr double rad_to_deg(double rad) {
+  return rad * 180.0 / kPi;
+}
 
-constexpr int kGridCount = 721;                        ///< grid points 0..180 deg [-]
-constexpr double kGridStep = kPi / (kGridCount - 1);   ///< 0.25 deg [rad]
+constexpr int kGridCount = 721;                       ///< grid points 0..180 deg [-]
+constexpr double kGridStep = kPi / (kGridCount - 1);  ///< 0.25 deg [rad]
 
 using GridArray = std::array<double, kGridCount>;
 
@@ -52,7 +56,7 @@ class GzCurve {
   /// The same ship with G raised by dkg [m]: GZ - dkg sin phi, GM - dkg.
   GzCurve with_kg_shift(double dkg) const;
 
-  /// GZ [m] at any heel phi [rad] (odd, 2 pi periodic). O(1).
+  /// GZ [m] at any heel phi [rad] (odd, 2 pi periodic); NaN for a non-finite phi. O(1).
   double gz(double phi) const;
   /// Integral of GZ from phi0 to phi1 [m rad], both in [0, pi] (clamped). O(1).
   double area(double phi0, double phi1) const;

@@ -42,7 +42,8 @@ RollCoefficients coefficients_from_natural(const NaturalRollDef& d) {
     throw std::invalid_argument(
         "NaturalRollDef: need displacement, gm, natural_frequency > 0 and ratios >= 0");
   }
-  const double total = d.displacement * kGravity * d.gm / (d.natural_frequency * d.natural_frequency);
+  const double total =
+      d.displacement * kGravity * d.gm / (d.natural_frequency * d.natural_frequency);
   RollCoefficients c;
   c.displacement = d.displacement;
   c.roll_inertia = total / (1.0 + d.added_inertia_ratio);
@@ -99,11 +100,12 @@ RollKinematics RollInterval::sample(double time) const {
 }
 
 RollModel::RollModel(const RollCoefficients& coefficients, const stability::GzCurve& gz,
-                     double cargo_inertia_hint)
-    : c_(coefficients), gz_(gz), inertia_hint_(cargo_inertia_hint) {
+                     const CargoCouplingHint& hint)
+    : c_(coefficients), gz_(gz), hint_(hint) {
   if (!(c_.displacement > 0.0) || !(c_.roll_inertia + c_.added_inertia > 0.0) ||
-      !(c_.linear_damping >= 0.0) || !(c_.quadratic_damping >= 0.0) ||
-      !(inertia_hint_ >= 0.0) || !std::isfinite(c_.cog_offset_y)) {
+      !(c_.linear_damping >= 0.0) || !(c_.quadratic_damping >= 0.0) || !(hint_.inertia >= 0.0) ||
+      !std::isfinite(hint_.inertia) || !std::isfinite(hint_.stiffness) ||
+      !std::isfinite(c_.cog_offset_y)) {
     throw std::invalid_argument(
         "RollModel: need displacement > 0, I44 + A44 > 0, damping >= 0, cargo inertia hint >= 0");
   }
@@ -127,11 +129,11 @@ double RollModel::accel_with_hint(double roll, double roll_rate, double moment) 
   const double damping =
       c_.linear_damping * roll_rate + c_.quadratic_damping * roll_rate * std::abs(roll_rate);
   return (moment - damping - restoring_moment(roll)) /
-         (c_.roll_inertia + c_.added_inertia + inertia_hint_);
+         (c_.roll_inertia + c_.added_inertia + hint_.inertia);
 }
 
-RollState RollModel::initial_state(double roll, double roll_rate, double time,
-                                   double wave_moment, double cargo_moment) const {
+RollState RollModel::initial_state(double roll, double roll_rate, double time, double wave_moment,
+                                   double cargo_moment) const {
   RollState s;
   s.time = time;
   s.roll = roll;
@@ -155,29 +157,33 @@ RollInterval RollModel::step(RollState& s, double h, const WaveMomentSamples& wa
                              double cargo_moment) const {
   RollInterval out;
   out.start = kinematics(s);
-  if (s.diverged || !(h > 0.0) || !std::isfinite(h) ||
-      !finite(wave.start, wave.mid, wave.end) || !std::isfinite(cargo_moment)) {
-    s.diverged = s.diverged || !(h > 0.0 && std::isfinite(h) &&
-                                 finite(wave.start, wave.mid, wave.end) &&
-                                 std::isfinite(cargo_moment));
+  if (s.diverged || !(h > 0.0) || !std::isfinite(h) || !finite(wave.start, wave.mid, wave.end) ||
+      !std::isfinite(cargo_moment)) {
+    s.diverged =
+        s.diverged || !(h > 0.0 && std::isfinite(h) && finite(wave.start, wave.mid, wave.end) &&
+                        std::isfinite(cargo_moment));
     out.end = out.start;
     return out;
   }
   // Held cargo moment plus the implicit share of its inertial reaction (see header).
-  const double held = cargo_moment + inertia_hint_ * s.roll_accel;
+  const double held = cargo_moment + hint_.inertia * s.roll_accel;
   const double p0 = s.roll;
   const double v0 = s.roll_rate;
+  const double k = hint_.stiffness;
   const double k1p = v0;
   const double k1v = accel_with_hint(p0, v0, wave.start + held);
+  const double p2 = p0 + 0.5 * h * k1p;
   const double k2p = v0 + 0.5 * h * k1v;
-  const double k2v = accel_with_hint(p0 + 0.5 * h * k1p, k2p, wave.mid + held);
+  const double k2v = accel_with_hint(p2, k2p, wave.mid + held + k * (p2 - p0));
+  const double p3 = p0 + 0.5 * h * k2p;
   const double k3p = v0 + 0.5 * h * k2v;
-  const double k3v = accel_with_hint(p0 + 0.5 * h * k2p, k3p, wave.mid + held);
+  const double k3v = accel_with_hint(p3, k3p, wave.mid + held + k * (p3 - p0));
+  const double p4 = p0 + h * k3p;
   const double k4p = v0 + h * k3v;
-  const double k4v = accel_with_hint(p0 + h * k3p, k4p, wave.end + held);
+  const double k4v = accel_with_hint(p4, k4p, wave.end + held + k * (p4 - p0));
   const double p1 = p0 + h / 6.0 * (k1p + 2.0 * k2p + 2.0 * k3p + k4p);
   const double v1 = v0 + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-  const double a1 = accel_with_hint(p1, v1, wave.end + held);
+  const double a1 = accel_with_hint(p1, v1, wave.end + held + k * (p1 - p0));
   if (!finite(p1, v1, a1)) {
     s.diverged = true;
     out.end = out.start;

@@ -13,14 +13,19 @@
 //   2. step() returns a RollInterval; the cargo model samples it at its own sub-steps (a quintic
 //      Hermite through phi, phi', phi'' at both ends, so the hold motion is C2 across steps);
 //   3. the cargo model reports M_{n+1} at t_n + h and the loop repeats.
-// The cargo moment thus lags by one coupling step. The cargo's own inertial reaction
-// (-I_c phi'') would make this lag unstable once the cargo roll inertia approaches the hull's
-// (the added-mass instability of partitioned schemes). The cargo_inertia_hint I_h removes that:
-// the hull integrates with (I44 + A44 + I_h) phi'' on the left and M_n + I_h phi''_n held on the
-// right, so the inertial part of a rigid cargo is treated implicitly and only its remaining
-// (gravity, sloshing) part lags. I_h = 0 gives the plain scheme; I_h = the cargo's rigid roll
-// inertia about the roll axis (ship scale) is the recommended value. It changes nothing when
-// the cargo moment is truly -I_h phi'' + G(phi).
+// The cargo moment thus lags by one coupling step. Two parts of it make that lag harmful: the
+// cargo's inertial reaction (-I_c phi'') makes the explicit exchange unstable once the cargo
+// roll inertia exceeds the hull's (the added-mass instability of partitioned schemes; the S1
+// ore cargo does), and the cargo weight's moment (dM/dphi ~ m g z_c, a large share of the
+// restoring stiffness) lagging by h acts as negative damping. A CargoCouplingHint removes
+// both to first order: with I_h and K_h the hull integrates
+//   (I44 + A44 + I_h) phi'' + ... = M_wave + M_n + I_h phi''_n + K_h (phi - phi_n),
+// i.e. the cargo moment linearised about the last exchange, its inertial and stiffness parts
+// treated implicitly, only the remainder (sloshing, flow, nonlinearity) lagging. A zero hint
+// gives the plain scheme. Recommended: I_h = the cargo's rigid roll inertia about the roll
+// axis, K_h = m g z_c (its weight times the CoG height above the roll axis, negative for cargo
+// below it), both ship scale and from the settled cargo; they change nothing when the cargo
+// moment is exactly linear in phi and phi''.
 //
 // Events: capsize (|phi| past the angle of vanishing stability on that side) and divergence
 // (non-finite input or state) are flags on RollState read after each step; nothing throws in
@@ -46,10 +51,10 @@ struct RollCoefficients {
 
 /// Roll parameters in the form a scene or sea trial gives them.
 struct NaturalRollDef {
-  double displacement = 0.0;        ///< Delta [kg]
-  double gm = 0.0;                  ///< GM0 [m] (> 0)
-  double natural_frequency = 0.0;   ///< w_n [rad/s] (> 0)
-  double damping_ratio = 0.0;       ///< zeta = B1 / (2 w_n (I44 + A44)) [-]
+  double displacement = 0.0;             ///< Delta [kg]
+  double gm = 0.0;                       ///< GM0 [m] (> 0)
+  double natural_frequency = 0.0;        ///< w_n [rad/s] (> 0)
+  double damping_ratio = 0.0;            ///< zeta = B1 / (2 w_n (I44 + A44)) [-]
   double quadratic_damping_ratio = 0.0;  ///< B2 / (I44 + A44) [1/rad]
   double added_inertia_ratio = 0.0;      ///< A44 / I44 [-]
 };
@@ -65,25 +70,25 @@ double damping_ratio(const RollCoefficients& c, double gm);
 
 /// Hull motion handed to the cargo model (hold frame origin on the roll axis).
 struct RollKinematics {
-  double time = 0.0;           ///< t [s]
-  double roll = 0.0;           ///< phi [rad]
-  double roll_rate = 0.0;      ///< phi' [rad/s]
-  double roll_accel = 0.0;     ///< phi'' [rad/s^2]
-  double sway_accel = 0.0;     ///< hold-origin acceleration along hull y [m/s^2]; 0 in this
-                               ///< roll-only model, for a caller with sway (e.g. an IMU)
-  double heave_accel = 0.0;    ///< along hull z [m/s^2]; 0 here, as sway_accel
+  double time = 0.0;         ///< t [s]
+  double roll = 0.0;         ///< phi [rad]
+  double roll_rate = 0.0;    ///< phi' [rad/s]
+  double roll_accel = 0.0;   ///< phi'' [rad/s^2]
+  double sway_accel = 0.0;   ///< hold-origin acceleration along hull y [m/s^2]; 0 in this
+                             ///< roll-only model, for a caller with sway (e.g. an IMU)
+  double heave_accel = 0.0;  ///< along hull z [m/s^2]; 0 here, as sway_accel
 };
 
 /// Roll state, changed by every step.
 struct RollState {
-  double time = 0.0;        ///< t [s]
-  double roll = 0.0;        ///< phi [rad] (not wrapped: a capsized ship may pass pi)
-  double roll_rate = 0.0;   ///< phi' [rad/s]
-  double roll_accel = 0.0;  ///< phi'' at time [rad/s^2], with the moments of the last step
+  double time = 0.0;          ///< t [s]
+  double roll = 0.0;          ///< phi [rad] (not wrapped: a capsized ship may pass pi)
+  double roll_rate = 0.0;     ///< phi' [rad/s]
+  double roll_accel = 0.0;    ///< phi'' at time [rad/s^2], with the moments of the last step
   double max_abs_roll = 0.0;  ///< largest |phi| so far [rad]
-  bool capsized = false;    ///< |phi| has passed the angle of vanishing stability
+  bool capsized = false;      ///< |phi| has passed the angle of vanishing stability
   double capsize_time = 0.0;  ///< end of the step in which it first did [s]
-  bool diverged = false;    ///< a non-finite input or state; the state is frozen
+  bool diverged = false;      ///< a non-finite input or state; the state is frozen
 };
 
 /// M_wave at the three RK4 stage times of one step [N m].
@@ -95,22 +100,29 @@ struct WaveMomentSamples {
 
 /// The motion over one coupling step, to be sampled by the cargo model at its sub-steps.
 struct RollInterval {
-  RollKinematics start;  ///< at t_n
-  RollKinematics end;    ///< at t_n + h
+  RollKinematics start;       ///< at t_n
+  RollKinematics end;         ///< at t_n + h
   bool capsized_now = false;  ///< capsize happened in this step (event)
   /// Quintic Hermite through roll, rate and accel at both ends; time clamped to the interval.
   RollKinematics sample(double time) const;
 };
 
+/// Linearisation of the cargo moment used by the staggered coupling (see the note above).
+struct CargoCouplingHint {
+  double inertia = 0.0;    ///< I_h = -dM_cargo/dphi'' [kg m^2] (>= 0)
+  double stiffness = 0.0;  ///< K_h = dM_cargo/dphi [N m / rad]
+};
+
 class RollModel {
  public:
-  /// Throws std::invalid_argument for Delta <= 0, a non-positive total inertia or negative
-  /// damping or cargo_inertia_hint [kg m^2].
+  /// Throws std::invalid_argument for Delta <= 0, a non-positive total inertia, negative
+  /// damping, a negative hint inertia or non-finite values.
   RollModel(const RollCoefficients& coefficients, const stability::GzCurve& gz,
-            double cargo_inertia_hint = 0.0);
+            const CargoCouplingHint& hint = {});
 
-  /// A state at rest-consistent acceleration: phi'' from the equation at time with the given
-  /// moments [N m].
+  /// The state at time [s] with roll [rad] and rate [rad/s]; phi'' solved from the equation
+  /// with the wave and cargo moments [N m] at that time (the cargo moment as the cargo model
+  /// reports it, including its inertial reaction to this phi'').
   RollState initial_state(double roll, double roll_rate, double time = 0.0,
                           double wave_moment = 0.0, double cargo_moment = 0.0) const;
 
@@ -133,14 +145,14 @@ class RollModel {
   static RollKinematics kinematics(const RollState& s);
   const RollCoefficients& coefficients() const { return c_; }
   const stability::GzCurve& gz() const { return gz_; }
-  double cargo_inertia_hint() const { return inertia_hint_; }
+  const CargoCouplingHint& hint() const { return hint_; }
 
  private:
   double accel_with_hint(double roll, double roll_rate, double moment) const;
 
   RollCoefficients c_;
   stability::GzCurve gz_;
-  double inertia_hint_ = 0.0;
+  CargoCouplingHint hint_;
   double weight_ = 0.0;  // Delta g [N]
   double vanish_pos_ = 0.0;
   double vanish_neg_ = 0.0;

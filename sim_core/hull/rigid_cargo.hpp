@@ -22,9 +22,9 @@
 namespace holdwatch::hull {
 
 struct RigidCargo {
-  double mass = 0.0;              ///< m [kg] (ship scale)
-  double cog_y = 0.0;             ///< y of its CoG from the roll axis, port positive [m]
-  double cog_z = 0.0;             ///< z of its CoG from the roll axis, up positive [m]
+  double mass = 0.0;               ///< m [kg] (ship scale)
+  double cog_y = 0.0;              ///< y of its CoG from the roll axis, port positive [m]
+  double cog_z = 0.0;              ///< z of its CoG from the roll axis, up positive [m]
   double inertia_about_cog = 0.0;  ///< I_G about an x axis through its CoG [kg m^2]
 };
 

@@ -59,11 +59,16 @@ std::vector<dem::Vec2> hold_section(const ShipData& ship) {
   const double z0 = ship.roll_axis_height;
   const double yk = half - h.hopper_width;
   return {
-      {-yk, h.double_bottom_height - z0},  {yk, h.double_bottom_height - z0},
-      {half, hopper_top - z0},             {half, h.topside_knuckle_height - z0},
-      {hatch, topside_top - z0},           {hatch, coaming_top - z0},
-      {-hatch, coaming_top - z0},          {-hatch, topside_top - z0},
-      {-half, h.topside_knuckle_height - z0}, {-half, hopper_top - z0},
+      {-yk, h.double_bottom_height - z0},
+      {yk, h.double_bottom_height - z0},
+      {half, hopper_top - z0},
+      {half, h.topside_knuckle_height - z0},
+      {hatch, topside_top - z0},
+      {hatch, coaming_top - z0},
+      {-hatch, coaming_top - z0},
+      {-hatch, topside_top - z0},
+      {-half, h.topside_knuckle_height - z0},
+      {-half, hopper_top - z0},
   };
 }
 

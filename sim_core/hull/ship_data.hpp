@@ -13,42 +13,42 @@ namespace holdwatch::hull {
 
 /// Transverse geometry of a bulk-carrier cargo hold (midship, symmetric about the centreline).
 struct HoldSectionGeometry {
-  double double_bottom_height = 0.0;  ///< tank top above keel [m]
-  double hopper_angle = 0.0;          ///< hopper plate above horizontal [rad]
-  double hopper_width = 0.0;          ///< horizontal extent of the hopper from the side [m]
+  double double_bottom_height = 0.0;    ///< tank top above keel [m]
+  double hopper_angle = 0.0;            ///< hopper plate above horizontal [rad]
+  double hopper_width = 0.0;            ///< horizontal extent of the hopper from the side [m]
   double topside_knuckle_height = 0.0;  ///< topside-tank plate meets the side shell, above keel [m]
-  double topside_angle = 0.0;         ///< topside-tank sloping plate above horizontal [rad]
-  double hatch_width = 0.0;           ///< clear hatch opening, port to starboard [m]
-  double coaming_height = 0.0;        ///< hatch coaming above the deck at side [m]
+  double topside_angle = 0.0;           ///< topside-tank sloping plate above horizontal [rad]
+  double hatch_width = 0.0;             ///< clear hatch opening, port to starboard [m]
+  double coaming_height = 0.0;          ///< hatch coaming above the deck at side [m]
 };
 
 struct ShipData {
-  double length_overall = 0.0;         ///< LOA [m]
-  double length_pp = 0.0;              ///< L_pp [m]
-  double length_waterline = 0.0;       ///< L_wl [m]
-  double breadth = 0.0;                ///< moulded breadth B [m]
-  double depth = 0.0;                  ///< moulded depth D to the deck at side [m]
-  double draft = 0.0;                  ///< mean draught T [m]
-  double block_coefficient = 0.0;      ///< C_b [-]
-  double displacement = 0.0;           ///< Delta [kg]
-  double lightship = 0.0;              ///< lightship mass [kg]
-  double consumables = 0.0;            ///< fuel, water, stores [kg]
-  double cargo_mass = 0.0;             ///< total cargo [kg]
-  double km = 0.0;                     ///< transverse metacentre above keel [m]
-  double kg = 0.0;                     ///< centre of gravity above keel (fluid GM) [m]
-  double roll_axis_height = 0.0;       ///< roll axis above keel (hull frame origin) [m]
-  double roll_period = 0.0;            ///< natural roll period T_r [s]
-  double damping_ratio = 0.0;          ///< linear roll damping ratio zeta [-]
+  double length_overall = 0.0;           ///< LOA [m]
+  double length_pp = 0.0;                ///< L_pp [m]
+  double length_waterline = 0.0;         ///< L_wl [m]
+  double breadth = 0.0;                  ///< moulded breadth B [m]
+  double depth = 0.0;                    ///< moulded depth D to the deck at side [m]
+  double draft = 0.0;                    ///< mean draught T [m]
+  double block_coefficient = 0.0;        ///< C_b [-]
+  double displacement = 0.0;             ///< Delta [kg]
+  double lightship = 0.0;                ///< lightship mass [kg]
+  double consumables = 0.0;              ///< fuel, water, stores [kg]
+  double cargo_mass = 0.0;               ///< total cargo [kg]
+  double km = 0.0;                       ///< transverse metacentre above keel [m]
+  double kg = 0.0;                       ///< centre of gravity above keel (fluid GM) [m]
+  double roll_axis_height = 0.0;         ///< roll axis above keel (hull frame origin) [m]
+  double roll_period = 0.0;              ///< natural roll period T_r [s]
+  double damping_ratio = 0.0;            ///< linear roll damping ratio zeta [-]
   double quadratic_damping_ratio = 0.0;  ///< B2 / (I44 + A44) [1/rad]
-  double added_inertia_ratio = 0.0;    ///< A44 / I44 [-]
-  double flooding_angle = 0.0;         ///< angle of down-flooding theta_f [rad]
-  double deck_edge_angle = 0.0;        ///< angle of deck-edge immersion [rad]
-  double wave_slope_coefficient = 0.0;  ///< kappa_eff [-]
-  std::vector<double> kn_heel;         ///< cross-curve heel angles [rad], ascending from 0
-  std::vector<double> kn;              ///< KN at those angles [m] (GZ = KN - KG sin phi)
-  std::vector<double> hold_lengths;    ///< length of each cargo hold [m]
-  HoldSectionGeometry hold;            ///< hold section parameters
-  double cargo_bulk_density = 0.0;     ///< cargo as stowed [kg/m^3]
+  double added_inertia_ratio = 0.0;      ///< A44 / I44 [-]
+  double flooding_angle = 0.0;           ///< angle of down-flooding theta_f [rad]
+  double deck_edge_angle = 0.0;          ///< angle of deck-edge immersion [rad]
+  double wave_slope_coefficient = 0.0;   ///< kappa_eff [-]
+  std::vector<double> kn_heel;           ///< cross-curve heel angles [rad], ascending from 0
+  std::vector<double> kn;                ///< KN at those angles [m] (GZ = KN - KG sin phi)
+  std::vector<double> hold_lengths;      ///< length of each cargo hold [m]
+  HoldSectionGeometry hold;              ///< hold section parameters
+  double cargo_bulk_density = 0.0;       ///< cargo as stowed [kg/m^3]
 
   double gm() const { return km - kg; }  ///< GM0 [m]
 };

@@ -32,12 +32,12 @@ ShipData supramax_s1() {
   s.block_coefficient = 0.84;  // assumed, typical 0.83-0.86 for Supramax
   // derived: rho_sw L_pp B T C_b = 65 987 t
   s.displacement = kSeawaterDensity * s.length_pp * s.breadth * s.draft * s.block_coefficient;
-  s.lightship = 10.3e6;    // assumed, typical 10-11 000 t
-  s.consumables = 2.2e6;   // assumed: bunkers, fresh water, stores
+  s.lightship = 10.3e6;   // assumed, typical 10-11 000 t
+  s.consumables = 2.2e6;  // assumed: bunkers, fresh water, stores
   // derived: deadweight 55 687 t, of which cargo 53 487 t
   s.cargo_mass = s.displacement - s.lightship - s.consumables;
-  s.km = 13.23;    // derived: scripts/s1_gz_table.py (GZ/sin phi + KG at 1 deg)
-  s.kg = 10.58;    // assumed loading condition (see note above); GM0 = 2.65 m
+  s.km = 13.23;               // derived: scripts/s1_gz_table.py (GZ/sin phi + KG at 1 deg)
+  s.kg = 10.58;               // assumed loading condition (see note above); GM0 = 2.65 m
   s.roll_axis_height = s.kg;  // assumed: roll axis through G, the usual 1-DOF choice
   // derived: 2008 IS Code Part A 2.3.4 T_r = 2 C B / sqrt(GM),
   // C = 0.373 + 0.023 B/d - 0.043 L_wl/100 = 0.3497 -> 13.86 s
@@ -45,9 +45,9 @@ ShipData supramax_s1() {
     const double c = 0.373 + 0.023 * s.breadth / s.draft - 0.043 * s.length_waterline / 100.0;
     s.roll_period = 2.0 * c * s.breadth / std::sqrt(s.gm());
   }
-  s.damping_ratio = 0.05;            // assumed, bilge keels, zero speed (typical 0.03-0.08)
-  s.quadratic_damping_ratio = 0.2;   // assumed; adds zeta ~0.03 at 20 deg amplitude
-  s.added_inertia_ratio = 0.2;       // assumed, typical 0.1-0.3 of the dry inertia
+  s.damping_ratio = 0.05;               // assumed, bilge keels, zero speed (typical 0.03-0.08)
+  s.quadratic_damping_ratio = 0.2;      // assumed; adds zeta ~0.03 at 20 deg amplitude
+  s.added_inertia_ratio = 0.2;          // assumed, typical 0.1-0.3 of the dry inertia
   s.flooding_angle = deg_to_rad(45.0);  // assumed: air pipes and ventilators
   // derived: atan(2 (D - T) / B) = 17.9 deg
   s.deck_edge_angle = std::atan(2.0 * (s.depth - s.draft) / s.breadth);

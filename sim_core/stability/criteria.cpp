@@ -6,8 +6,12 @@
 namespace holdwatch::stability {
 namespace {
 
-Criterion at_least(double value, double limit) { return {value, limit, value >= limit}; }
-Criterion at_most(double value, double limit) { return {value, limit, value <= limit}; }
+Criterion at_least(double value, double limit) {
+  return {value, limit, value >= limit};
+}
+Criterion at_most(double value, double limit) {
+  return {value, limit, value <= limit};
+}
 
 // GZ - lambda on the grid at index i.
 double diff_at(const GzCurve& gz, const HeelingArm& arm, int i) {
@@ -29,8 +33,8 @@ IsCodeResult assess_is_code(const GzCurve& gz, double flooding_angle) {
   r.gz_30_or_more = at_least(gz_max_30, 0.20);
   r.angle_of_max_gz = at_least(gz.angle_of_max_gz(), deg_to_rad(25.0));
   r.gm0 = at_least(gz.gm(), 0.15);
-  r.all_pass = r.area_0_30.pass && r.area_0_40.pass && r.area_30_40.pass &&
-               r.gz_30_or_more.pass && r.angle_of_max_gz.pass && r.gm0.pass;
+  r.all_pass = r.area_0_30.pass && r.area_0_40.pass && r.area_30_40.pass && r.gz_30_or_more.pass &&
+               r.angle_of_max_gz.pass && r.gm0.pass;
   return r;
 }
 
@@ -68,8 +72,8 @@ ResidualArea residual_area(const GzCurve& gz, const HeelingArm& arm, double floo
   return r;
 }
 
-GrainCodeResult assess_grain_code(const GzCurve& gz, const HeelingArm& arm,
-                                  double flooding_angle, double deck_edge_angle) {
+GrainCodeResult assess_grain_code(const GzCurve& gz, const HeelingArm& arm, double flooding_angle,
+                                  double deck_edge_angle) {
   const HeelingArm side = arm.toward_positive();
   const StaticHeel heel = static_heel_angle(gz, side);
   const ResidualArea res = residual_area(gz, side, flooding_angle);

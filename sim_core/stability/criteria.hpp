@@ -24,12 +24,12 @@ struct Criterion {
 
 /// 2008 IS Code Part A 2.2 general intact criteria.
 struct IsCodeResult {
-  Criterion area_0_30;          ///< area under GZ 0-30 deg [m rad], >= 0.055
-  Criterion area_0_40;          ///< 0-min(40 deg, theta_f) [m rad], >= 0.090
-  Criterion area_30_40;         ///< 30-min(40 deg, theta_f) [m rad], >= 0.030
-  Criterion gz_30_or_more;      ///< max GZ at heel >= 30 deg [m], >= 0.20
-  Criterion angle_of_max_gz;    ///< [rad], >= 25 deg
-  Criterion gm0;                ///< initial GM [m], >= 0.15
+  Criterion area_0_30;        ///< area under GZ 0-30 deg [m rad], >= 0.055
+  Criterion area_0_40;        ///< 0-min(40 deg, theta_f) [m rad], >= 0.090
+  Criterion area_30_40;       ///< 30-min(40 deg, theta_f) [m rad], >= 0.030
+  Criterion gz_30_or_more;    ///< max GZ at heel >= 30 deg [m], >= 0.20
+  Criterion angle_of_max_gz;  ///< [rad], >= 25 deg
+  Criterion gm0;              ///< initial GM [m], >= 0.15
   bool all_pass = false;
 };
 
@@ -47,9 +47,9 @@ struct ResidualArea {
 
 /// International Grain Code A 7.1 cargo-shift criteria.
 struct GrainCodeResult {
-  Criterion heel_angle;     ///< static heel from the shift [rad], <= min(12 deg, deck edge)
-  Criterion residual_area;  ///< [m rad], >= 0.075
-  Criterion gm0;            ///< initial GM [m], >= 0.30
+  Criterion heel_angle;             ///< static heel from the shift [rad], <= min(12 deg, deck edge)
+  Criterion residual_area;          ///< [m rad], >= 0.075
+  Criterion gm0;                    ///< initial GM [m], >= 0.30
   double residual_end_angle = 0.0;  ///< upper limit of the residual area [rad]
   bool capsizes = false;            ///< no static equilibrium
   bool all_pass = false;

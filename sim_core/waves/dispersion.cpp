@@ -10,7 +10,9 @@ namespace {
 // tanh(k h) equals 1 to double precision beyond k h = 19.1; treat such depths as deep.
 constexpr double kDeepKh = 20.0;
 
-bool is_deep(double depth) { return !(depth > 0.0) || !std::isfinite(depth); }
+bool is_deep(double depth) {
+  return !(depth > 0.0) || !std::isfinite(depth);
+}
 
 }  // namespace
 

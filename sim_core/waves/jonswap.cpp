@@ -6,7 +6,9 @@
 
 namespace holdwatch::waves {
 
-double JonswapSpectrum::peak_frequency() const { return 2.0 * kPi / peak_period; }
+double JonswapSpectrum::peak_frequency() const {
+  return 2.0 * kPi / peak_period;
+}
 
 double JonswapSpectrum::density(double omega) const {
   if (!(omega > 0.0)) return 0.0;

@@ -13,10 +13,8 @@ double effective_wave_slope_coefficient(double kg, double draft) {
   return std::clamp(r, 0.0, 1.0);
 }
 
-BeamSeaRollExcitation::BeamSeaRollExcitation(const WaveField& field, double displacement,
-                                             double gm, double kappa_eff, double position)
-    : field_(&field),
-      coefficient_(displacement * kGravity * gm * kappa_eff),
-      position_(position) {}
+BeamSeaRollExcitation::BeamSeaRollExcitation(const WaveField& field, double displacement, double gm,
+                                             double kappa_eff, double position)
+    : field_(&field), coefficient_(displacement * kGravity * gm * kappa_eff), position_(position) {}
 
 }  // namespace holdwatch::waves

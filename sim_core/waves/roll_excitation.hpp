@@ -26,8 +26,8 @@ class BeamSeaRollExcitation {
   /// field must outlive this object (held by pointer, not copied).
   /// displacement: Delta [kg]; gm: metacentric height [m]; kappa_eff [-]; position: the
   /// hull's location along the wave direction [m].
-  BeamSeaRollExcitation(const WaveField& field, double displacement, double gm,
-                        double kappa_eff, double position = 0.0);
+  BeamSeaRollExcitation(const WaveField& field, double displacement, double gm, double kappa_eff,
+                        double position = 0.0);
 
   /// Exciting roll moment [N m] at time t [s]. No allocation.
   double moment(double t) const { return coefficient_ * field_->slope(position_, t); }

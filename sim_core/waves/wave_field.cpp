@@ -12,8 +12,8 @@ void WaveField::add_component(double amplitude, double omega, double bin_width, 
   const double k = wave_number(omega, depth_);
   // Surface horizontal velocity factor cosh(k h)/sinh(k h); 1 in deep water.
   const double kh = k * depth_;
-  const double coth = (std::isfinite(depth_) && depth_ > 0.0 && kh < 20.0) ? 1.0 / std::tanh(kh)
-                                                                            : 1.0;
+  const double coth =
+      (std::isfinite(depth_) && depth_ > 0.0 && kh < 20.0) ? 1.0 / std::tanh(kh) : 1.0;
   amplitude_.push_back(amplitude);
   omega_.push_back(omega);
   bin_width_.push_back(bin_width);

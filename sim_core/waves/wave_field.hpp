@@ -30,31 +30,31 @@ namespace holdwatch::waves {
 
 /// One regular Airy wave eta = a cos(k x - w t + phase).
 struct RegularWaveDef {
-  double amplitude = 1.0;   ///< a [m]
-  double omega = 0.6;       ///< w [rad/s]
-  double phase = 0.0;       ///< phase at x = 0, t = 0 [rad]
+  double amplitude = 1.0;     ///< a [m]
+  double omega = 0.6;         ///< w [rad/s]
+  double phase = 0.0;         ///< phase at x = 0, t = 0 [rad]
   double depth = kDeepWater;  ///< water depth h [m]; kDeepWater for deep water
 };
 
 /// An irregular long-crested sea sampled from a JONSWAP spectrum.
 struct JonswapSeaDef {
-  JonswapSpectrum spectrum;        ///< target spectrum
-  int component_count = 300;       ///< N [-]
-  double omega_min_factor = 0.5;   ///< lower band edge as a multiple of w_p [-]
-  double omega_max_factor = 5.0;   ///< upper band edge as a multiple of w_p [-]
-  double depth = kDeepWater;       ///< water depth h [m]
-  std::uint64_t seed = 1;          ///< seeds frequency jitter and phases
+  JonswapSpectrum spectrum;       ///< target spectrum
+  int component_count = 300;      ///< N [-]
+  double omega_min_factor = 0.5;  ///< lower band edge as a multiple of w_p [-]
+  double omega_max_factor = 5.0;  ///< upper band edge as a multiple of w_p [-]
+  double depth = kDeepWater;      ///< water depth h [m]
+  std::uint64_t seed = 1;         ///< seeds frequency jitter and phases
 };
 
 /// Surface quantities at one point and time (linear theory, at z = 0).
 struct WaveSample {
-  double elevation = 0.0;           ///< eta [m]
-  double elevation_rate = 0.0;      ///< d eta / dt [m/s]
-  double elevation_accel = 0.0;     ///< d2 eta / dt2 [m/s^2]
-  double slope = 0.0;               ///< d eta / dx_w [-] (rad for small slopes)
-  double slope_rate = 0.0;          ///< d2 eta / dx_w dt [1/s]
-  double horizontal_velocity = 0.0; ///< surface particle velocity along x_w [m/s]
-  double horizontal_accel = 0.0;    ///< its time derivative [m/s^2]
+  double elevation = 0.0;            ///< eta [m]
+  double elevation_rate = 0.0;       ///< d eta / dt [m/s]
+  double elevation_accel = 0.0;      ///< d2 eta / dt2 [m/s^2]
+  double slope = 0.0;                ///< d eta / dx_w [-] (rad for small slopes)
+  double slope_rate = 0.0;           ///< d2 eta / dx_w dt [1/s]
+  double horizontal_velocity = 0.0;  ///< surface particle velocity along x_w [m/s]
+  double horizontal_accel = 0.0;     ///< its time derivative [m/s^2]
 };
 
 class WaveField {
@@ -82,11 +82,11 @@ class WaveField {
   std::size_t size() const { return omega_.size(); }
   double depth() const { return depth_; }
   // Per-component data, each (size() x 1).
-  const std::vector<double>& amplitudes() const { return amplitude_; }   ///< a_i [m]
-  const std::vector<double>& frequencies() const { return omega_; }      ///< w_i [rad/s]
-  const std::vector<double>& bin_widths() const { return bin_width_; }   ///< Delta w_i [rad/s]
-  const std::vector<double>& wave_numbers() const { return k_; }         ///< k_i [rad/m]
-  const std::vector<double>& phases() const { return phase_; }           ///< phase_i [rad]
+  const std::vector<double>& amplitudes() const { return amplitude_; }  ///< a_i [m]
+  const std::vector<double>& frequencies() const { return omega_; }     ///< w_i [rad/s]
+  const std::vector<double>& bin_widths() const { return bin_width_; }  ///< Delta w_i [rad/s]
+  const std::vector<double>& wave_numbers() const { return k_; }        ///< k_i [rad/m]
+  const std::vector<double>& phases() const { return phase_; }          ///< phase_i [rad]
 
  private:
   void add_component(double amplitude, double omega, double bin_width, double phase);

@@ -7,7 +7,9 @@
 namespace holdwatch::stability {
 namespace {
 
-GzCurve sine_curve(double gm) { return GzCurve::wall_sided(gm, 0.0, deg_to_rad(80.0)); }
+GzCurve sine_curve(double gm) {
+  return GzCurve::wall_sided(gm, 0.0, deg_to_rad(80.0));
+}
 
 TEST(IsCode, SineCurveValues) {
   // GZ = GM sin phi, GM = 0.5: area 0-30 = 0.5 (1 - cos 30) = 0.06699, 0-40 = 0.11698,
@@ -117,8 +119,8 @@ TEST(GrainCode, FailuresAndCapsize) {
   EXPECT_DOUBLE_EQ(cap.heel_angle.value, kPi);
   EXPECT_EQ(cap.residual_area.value, 0.0);
   // Angle of maximum difference limits the area: a curve peaking at 25 deg.
-  const GzCurve peaked = GzCurve::from_table(
-      {0.0, deg_to_rad(25.0), deg_to_rad(60.0)}, {0.0, 0.6, 0.0});
+  const GzCurve peaked =
+      GzCurve::from_table({0.0, deg_to_rad(25.0), deg_to_rad(60.0)}, {0.0, 0.6, 0.0});
   const GrainCodeResult p = assess_grain_code(peaked, HeelingArm::constant(0.05));
   EXPECT_NEAR(p.residual_end_angle, deg_to_rad(25.0), 1e-9);
 }

@@ -35,11 +35,11 @@ TEST(GzCurve, WallSidedAngleOfLoll) {
 }
 
 TEST(GzCurve, TableInterpolationSymmetryAndExtension) {
-  const GzCurve c = GzCurve::from_table(
-      {0.0, deg_to_rad(10.0), deg_to_rad(20.0), deg_to_rad(30.0)}, {0.0, 0.2, 0.5, 0.4});
+  const GzCurve c = GzCurve::from_table({0.0, deg_to_rad(10.0), deg_to_rad(20.0), deg_to_rad(30.0)},
+                                        {0.0, 0.2, 0.5, 0.4});
   EXPECT_NEAR(c.gz(deg_to_rad(15.0)), 0.35, 1e-12);
-  EXPECT_NEAR(c.gz(deg_to_rad(-15.0)), -0.35, 1e-12);            // odd
-  EXPECT_NEAR(c.gz(deg_to_rad(15.0) + 2 * kPi), 0.35, 1e-9);     // periodic
+  EXPECT_NEAR(c.gz(deg_to_rad(-15.0)), -0.35, 1e-12);         // odd
+  EXPECT_NEAR(c.gz(deg_to_rad(15.0) + 2 * kPi), 0.35, 1e-9);  // periodic
   EXPECT_NEAR(c.gz(deg_to_rad(-15.0) - 4 * kPi), -0.35, 1e-9);
   // Past the table: straight line to GZ(180) = 0.
   EXPECT_NEAR(c.gz(deg_to_rad(105.0)), 0.4 * 75.0 / 150.0, 1e-12);
@@ -57,8 +57,8 @@ TEST(GzCurve, TableInterpolationSymmetryAndExtension) {
 
 TEST(GzCurve, NegativeRange) {
   // Positive to 50 deg, negative beyond: vanishing at 50 deg.
-  const GzCurve c = GzCurve::from_table(
-      {0.0, deg_to_rad(25.0), deg_to_rad(50.0), deg_to_rad(90.0)}, {0.0, 0.5, 0.0, -1.0});
+  const GzCurve c = GzCurve::from_table({0.0, deg_to_rad(25.0), deg_to_rad(50.0), deg_to_rad(90.0)},
+                                        {0.0, 0.5, 0.0, -1.0});
   EXPECT_NEAR(c.vanishing_angle(), deg_to_rad(50.0), 1e-9);
   EXPECT_LT(c.gz(deg_to_rad(120.0)), 0.0);  // stays negative on the way to 180 deg
   // No positive range at all.

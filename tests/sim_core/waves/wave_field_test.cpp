@@ -39,10 +39,10 @@ TEST(RegularWave, ElevationSlopeAndRatesMatchAiry) {
       EXPECT_NEAR(s.slope, (f.elevation(x + eps, t) - f.elevation(x - eps, t)) / (2 * eps), 1e-8);
       EXPECT_NEAR(s.elevation_rate, (f.elevation(x, t + eps) - f.elevation(x, t - eps)) / (2 * eps),
                   1e-8);
-      EXPECT_NEAR(s.elevation_accel,
-                  (f.sample(x, t + eps).elevation_rate - f.sample(x, t - eps).elevation_rate) /
-                      (2 * eps),
-                  1e-7);
+      EXPECT_NEAR(
+          s.elevation_accel,
+          (f.sample(x, t + eps).elevation_rate - f.sample(x, t - eps).elevation_rate) / (2 * eps),
+          1e-7);
       EXPECT_NEAR(s.slope_rate, (f.slope(x, t + eps) - f.slope(x, t - eps)) / (2 * eps), 1e-8);
       // Surface particle velocity a w coth(k h) cos(theta).
       EXPECT_NEAR(s.horizontal_velocity,

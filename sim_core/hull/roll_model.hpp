@@ -24,8 +24,10 @@
 // treated implicitly, only the remainder (sloshing, flow, nonlinearity) lagging. A zero hint
 // gives the plain scheme. Recommended: I_h = the cargo's rigid roll inertia about the roll
 // axis, K_h = m g z_c (its weight times the CoG height above the roll axis, negative for cargo
-// below it), both ship scale and from the settled cargo; they change nothing when the cargo
-// moment is exactly linear in phi and phi''.
+// below it), both ship scale and from the settled cargo; for a cargo moment exactly linear in
+// phi and phi'' the lag then vanishes (tested with glued rigid cargo: 1e-4 relative error).
+// With a cargo model the coefficients and GZ must exclude the cargo it simulates (build them
+// with without_rigid_cargo() in rigid_cargo.hpp); Delta stays the whole displacement.
 //
 // Events: capsize (|phi| past the angle of vanishing stability on that side) and divergence
 // (non-finite input or state) are flags on RollState read after each step; nothing throws in

@@ -1,7 +1,3 @@
-# Branches without the CLI yet still configure; the targets appear with holdwatch_main.cpp.
-if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/holdwatch_main.cpp OR NOT TARGET holdwatch_scene)
-  return()
-endif()
 file(GLOB CLI_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM CLI_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/holdwatch_main.cpp)
 add_library(holdwatch_cli_lib STATIC ${CLI_LIB_SOURCES})

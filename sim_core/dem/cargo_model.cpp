@@ -78,8 +78,9 @@ CargoModel::CargoModel(const CargoSceneDef& scene, bool with_particle_stress)
   ks_wall_ = kn_wall_ * inv_kappa_;
 
   const char* names[kStageCount] = {"kinematics",    "drift",         "neighbours", "body_forces",
-                                    "pair_contacts", "wall_contacts", "kick"};
+                                    "pair_contacts", "wall_contacts", "kick",       "process"};
   for (int s = 0; s < kStageCount; ++s) stages_[s].name = names[s];
+  stages_[static_cast<int>(StageId::kProcess)].enabled = false;
 
   fill();
   build_cells();
@@ -170,9 +171,12 @@ void CargoModel::fill() {
 
 void CargoModel::build_cells() {
   const std::size_t n = p_.size();
+  // Radii may grow a little when the liquefaction model dilates a particle: the grid keeps 10 %
+  // headroom and radii_changed() refuses growth beyond it.
   const double r_max = scene_.particles.radius_max;
+  cell_radius_max_ = 1.1 * r_max;
   skin_ = 0.5 * r_max;
-  cell_size_ = 2.0 * r_max + skin_;
+  cell_size_ = 2.0 * cell_radius_max_ + skin_;
   const double span_y = geometry_.box_max.y - geometry_.box_min.y;
   const double span_z = geometry_.box_max.z - geometry_.box_min.z;
   cells_y_ = std::max(1, static_cast<int>(span_y / cell_size_));
@@ -189,7 +193,7 @@ void CargoModel::build_cells() {
   // r_i + r_max + skin of a disk cover at most the annulus area over pi r_min^2 (times 1/0.9069,
   // the densest packing). A half list keeps half of them.
   const double r_min = scene_.particles.radius_min;
-  const double reach = 2.0 * r_max + skin_ + r_min;
+  const double reach = 2.0 * cell_radius_max_ + skin_ + r_min;
   const double per_particle = std::ceil(reach * reach / (r_min * r_min) / 0.9069 * 0.5) + 2;
   const std::size_t capacity = n * static_cast<std::size_t>(per_particle);
   for (auto* v : {&pair_start_, &pair_start_old_, &wall_start_, &wall_start_old_}) {
@@ -632,6 +636,25 @@ void CargoModel::step() {
   run(StageId::kKick, [&] { stage_kick(); });
   time_ += dt_;
   ++step_count_;
+  run(StageId::kProcess, [&] {
+    if (settling_ || ++steps_since_process_ < process_interval_) return;
+    process_->update(*this, steps_since_process_ * dt_);
+    steps_since_process_ = 0;
+  });
+}
+
+void CargoModel::attach_process(std::unique_ptr<ParticleProcess> process, int interval_steps) {
+  if (interval_steps < 1) throw std::invalid_argument("process interval must be >= 1 step");
+  if (!with_stress_) {
+    with_stress_ = true;
+    for (auto* v : {&p_.stress_yy, &p_.stress_yz, &p_.stress_zy, &p_.stress_zz}) v->assign(p_.size(), 0.0);
+  }
+  process_ = std::move(process);
+  process_interval_ = interval_steps;
+  steps_since_process_ = 0;
+  Stage& stage = stages_[static_cast<int>(StageId::kProcess)];
+  stage.enabled = process_ != nullptr;
+  if (process_) stage.name = process_->name();
 }
 
 void CargoModel::advance(long n) {
@@ -737,13 +760,16 @@ double CargoModel::contact_potential_energy() const {
 }
 
 void CargoModel::radii_changed() {
-  ParticlesDef pd = scene_.particles;
-  pd.radius_min = *std::min_element(p_.radius.begin(), p_.radius.end());
-  pd.radius_max = *std::max_element(p_.radius.begin(), p_.radius.end());
-  const TimeStepLimits limits =
-      time_step_limits(scene_.contact, pd, scene_.thickness, scene_.time.auto_dt_fraction);
+  const double r_max = *std::max_element(p_.radius.begin(), p_.radius.end());
+  if (r_max > cell_radius_max_) {
+    throw std::runtime_error("a particle radius grew to " + fmt(r_max) + " m, beyond the " +
+                             fmt(cell_radius_max_) + " m the neighbour grid was built for");
+  }
+  const double m_min = *std::min_element(p_.mass.begin(), p_.mass.end());
+  const TimeStepLimits limits = time_step_limits_for_mass(scene_.contact, m_min, scene_.thickness,
+                                                          scene_.time.auto_dt_fraction);
   if (dt_ > limits.stable_limit) {
-    throw std::runtime_error("particle radii changed so that the time step " + fmt(dt_) +
+    throw std::runtime_error("particle properties changed so that the time step " + fmt(dt_) +
                              " s now exceeds the stability limit " + fmt(limits.stable_limit) +
                              " s");
   }

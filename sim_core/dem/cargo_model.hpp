@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "sim_core/dem/cargo_scene.hpp"
@@ -73,6 +74,21 @@ struct WallLoadAccumulator {
   long steps = 0;
 };
 
+class CargoModel;
+
+/// A per-particle process that runs as its own stage every few DEM steps (the liquefaction
+/// model). Its update must not allocate or do I/O; it may change radii and friction through
+/// CargoModel::mutable_particles() and must then call radii_changed().
+class ParticleProcess {
+ public:
+  virtual ~ParticleProcess() = default;
+  virtual const char* name() const = 0;
+  /// Called after the step's kick; `elapsed` is the time since the previous update [s].
+  virtual void update(CargoModel& model, double elapsed) = 0;
+  /// Deep copy for state copies (forecast ensembles).
+  virtual std::unique_ptr<ParticleProcess> clone() const = 0;
+};
+
 enum class StageId : int {
   kKinematics = 0,   ///< hold motion at the new time
   kDrift,            ///< half kick + drift (velocity Verlet)
@@ -81,6 +97,7 @@ enum class StageId : int {
   kPairContacts,     ///< particle-particle contact law
   kWallContacts,     ///< particle-wall contact law, wall load
   kKick,             ///< second half kick
+  kProcess,          ///< attached per-particle process (liquefaction), every few steps
   kCount
 };
 
@@ -101,6 +118,12 @@ class CargoModel {
   void step();
   /// Advances n steps.
   void advance(long n);
+
+  /// Attaches a process run every `interval_steps` steps (the model then accumulates particle
+  /// stress). Without one the stage is disabled and costs nothing.
+  void attach_process(std::unique_ptr<ParticleProcess> process, int interval_steps);
+  ParticleProcess* process() { return process_.get(); }
+  const ParticleProcess* process() const { return process_.get(); }
 
   /// Hold motion: prescribed from the scene (default) or set from outside before each step.
   void use_external_kinematics(bool external) { external_kinematics_ = external; }
@@ -194,6 +217,7 @@ class CargoModel {
 
   // Cell grid over the hold's bounding box.
   double cell_size_ = 0;
+  double cell_radius_max_ = 0;  ///< largest radius the grid supports [m]
   int cells_y_ = 0, cells_z_ = 0;
   std::vector<int> cell_start_, cell_particles_, particle_cell_;
   std::vector<int> cell_cursor_;
@@ -206,6 +230,10 @@ class CargoModel {
   double max_overlap_ = 0;
 
   std::array<Stage, static_cast<int>(StageId::kCount)> stages_;
+
+  std::unique_ptr<ParticleProcess> process_;
+  int process_interval_ = 0;
+  int steps_since_process_ = 0;
 };
 
 }  // namespace holdwatch::dem

@@ -88,5 +88,8 @@ struct TimeStepLimits {
 /// Computes the limits from the lightest particle and the stiffest contact (physics.md 1.2).
 TimeStepLimits time_step_limits(const ContactDef& contact, const ParticlesDef& particles,
                                 double thickness, double auto_dt_fraction);
+/// The same for a given lightest particle mass [kg] (after radii changed, masses did not).
+TimeStepLimits time_step_limits_for_mass(const ContactDef& contact, double min_mass,
+                                         double thickness, double auto_dt_fraction);
 
 }  // namespace holdwatch::dem

@@ -25,8 +25,14 @@ namespace holdwatch::dem {
 TimeStepLimits time_step_limits(const ContactDef& contact, const ParticlesDef& particles,
                                 double thickness, double auto_dt_fraction) {
   const double r = particles.radius_min;
-  const double m = particles.density * kPi * r * r * thickness;
-  // k_n = 2 rbar t E* / L is largest for equal radii (rbar / L = 1/2): k_n = t E*.
+  return time_step_limits_for_mass(contact, particles.density * kPi * r * r * thickness, thickness,
+                                   auto_dt_fraction);
+}
+
+TimeStepLimits time_step_limits_for_mass(const ContactDef& contact, double m, double thickness,
+                                         double auto_dt_fraction) {
+  // k_n = 2 rbar t E* / L is largest for equal radii (rbar / L = 1/2): k_n = t E*, whatever the
+  // radius, so a disk that shrinks while keeping its mass does not change the limit.
   const double kn = thickness * contact.effective_modulus;
   const double kw = 2.0 * thickness * contact.effective_modulus;
   const double ks = kn / contact.normal_to_shear_ratio;

@@ -1,0 +1,94 @@
+# Message definitions, one set per transport, and the targets that generate their code into the
+# build tree (${CMAKE_CURRENT_BINARY_DIR}/gen/<transport>, never the source tree).
+#   holdwatch_msgs_ros  INTERFACE: gencpp headers + roscpp, sensor_msgs, diagnostic_msgs, rosgraph_msgs
+#   holdwatch_msgs_lcm  INTERFACE: lcm-gen --cpp headers + liblcm
+#   holdwatch_msgs_dds  STATIC:    fastddsgen sources + fastrtps/fastcdr
+# Generated headers are SYSTEM includes and generated sources are compiled without the project's
+# warnings-as-errors. tests/nodes/msgs_consistency_test.py keeps the three sets in step.
+option(HOLDWATCH_WITH_ROS "Build the ROS 1 messages and transport" ON)
+option(HOLDWATCH_WITH_LCM "Build the LCM messages and transport" ON)
+option(HOLDWATCH_WITH_DDS "Build the Fast DDS messages and transport" ON)
+
+set(HOLDWATCH_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
+
+# ---- ROS 1 (gencpp; /usr/bin/python3 because python3 on PATH cannot see Debian's genmsg)
+if(HOLDWATCH_WITH_ROS)
+  find_package(roscpp REQUIRED)
+  find_package(sensor_msgs REQUIRED)
+  find_package(diagnostic_msgs REQUIRED)
+  find_package(rosgraph_msgs REQUIRED)
+  set(HOLDWATCH_ROS_PYTHON /usr/bin/python3 CACHE FILEPATH "Python that can import genmsg/gencpp")
+  set(GENCPP_SCRIPT /usr/lib/gencpp/gen_cpp.py CACHE FILEPATH "gencpp generator")
+  file(GLOB ROS_MSG_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros/msg/*.msg)
+  set(ros_out ${HOLDWATCH_GEN_DIR}/ros/holdwatch_msgs)
+  set(ros_headers "")
+  foreach(msg ${ROS_MSG_FILES})
+    get_filename_component(name ${msg} NAME_WE)
+    add_custom_command(
+      OUTPUT ${ros_out}/${name}.h
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${ros_out}
+      COMMAND ${HOLDWATCH_ROS_PYTHON} ${GENCPP_SCRIPT} ${msg} -p holdwatch_msgs
+              -Iholdwatch_msgs:${CMAKE_CURRENT_SOURCE_DIR}/ros/msg
+              -Istd_msgs:/usr/share/std_msgs/msg -Igeometry_msgs:/usr/share/geometry_msgs/msg
+              -o ${ros_out} -e /usr/share/gencpp
+      DEPENDS ${ROS_MSG_FILES} ${GENCPP_SCRIPT}
+      COMMENT "gencpp holdwatch_msgs/${name}"
+      VERBATIM)
+    list(APPEND ros_headers ${ros_out}/${name}.h)
+  endforeach()
+  add_custom_target(holdwatch_msgs_ros_gen DEPENDS ${ros_headers})
+  add_library(holdwatch_msgs_ros INTERFACE)
+  add_dependencies(holdwatch_msgs_ros holdwatch_msgs_ros_gen)
+  target_include_directories(holdwatch_msgs_ros SYSTEM INTERFACE
+    ${HOLDWATCH_GEN_DIR}/ros ${roscpp_INCLUDE_DIRS} ${sensor_msgs_INCLUDE_DIRS}
+    ${diagnostic_msgs_INCLUDE_DIRS} ${rosgraph_msgs_INCLUDE_DIRS})
+  target_link_libraries(holdwatch_msgs_ros INTERFACE ${roscpp_LIBRARIES})
+endif()
+
+# ---- LCM (lcm-gen --cpp: header-only types)
+if(HOLDWATCH_WITH_LCM)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+  find_program(LCM_GEN lcm-gen REQUIRED)
+  file(GLOB LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcm/*.lcm)
+  set(lcm_headers "")
+  foreach(f ${LCM_FILES})
+    get_filename_component(name ${f} NAME_WE)
+    list(APPEND lcm_headers ${HOLDWATCH_GEN_DIR}/lcm/holdwatch_lcm/${name}.hpp)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${lcm_headers}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${HOLDWATCH_GEN_DIR}/lcm
+    COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${HOLDWATCH_GEN_DIR}/lcm ${LCM_FILES}
+    DEPENDS ${LCM_FILES}
+    COMMENT "lcm-gen holdwatch_lcm"
+    VERBATIM)
+  add_custom_target(holdwatch_msgs_lcm_gen DEPENDS ${lcm_headers})
+  add_library(holdwatch_msgs_lcm INTERFACE)
+  add_dependencies(holdwatch_msgs_lcm holdwatch_msgs_lcm_gen)
+  target_include_directories(holdwatch_msgs_lcm SYSTEM INTERFACE ${HOLDWATCH_GEN_DIR}/lcm)
+  target_link_libraries(holdwatch_msgs_lcm INTERFACE PkgConfig::LCM)
+endif()
+
+# ---- Fast DDS (fastddsgen: types + TopicDataTypes, compiled here without -Werror)
+if(HOLDWATCH_WITH_DDS)
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps REQUIRED)
+  find_program(FASTDDSGEN fastddsgen REQUIRED)
+  set(idl ${CMAKE_CURRENT_SOURCE_DIR}/dds/holdwatch.idl)
+  set(dds_out ${HOLDWATCH_GEN_DIR}/dds)
+  set(dds_files ${dds_out}/holdwatch.h ${dds_out}/holdwatch.cxx
+                ${dds_out}/holdwatchPubSubTypes.h ${dds_out}/holdwatchPubSubTypes.cxx)
+  add_custom_command(
+    OUTPUT ${dds_files}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dds_out}
+    COMMAND ${FASTDDSGEN} -replace -d ${dds_out} ${idl}
+    DEPENDS ${idl}
+    COMMENT "fastddsgen holdwatch.idl"
+    VERBATIM)
+  add_library(holdwatch_msgs_dds STATIC ${dds_out}/holdwatch.cxx ${dds_out}/holdwatchPubSubTypes.cxx)
+  set_target_properties(holdwatch_msgs_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(holdwatch_msgs_dds PRIVATE -w)
+  target_include_directories(holdwatch_msgs_dds SYSTEM PUBLIC ${dds_out})
+  target_link_libraries(holdwatch_msgs_dds PUBLIC fastrtps fastcdr)
+endif()

@@ -1,0 +1,30 @@
+# Transport abstraction (transport.hpp) and its backends, one library each:
+#   holdwatch_transport_inprocess  no middleware (always built)
+#   holdwatch_transport_ros        roscpp       (if msgs/ built holdwatch_msgs_ros)
+#   holdwatch_transport_lcm        LCM tcpq/memq (if holdwatch_msgs_lcm)
+#   holdwatch_transport_dds        Fast DDS     (if holdwatch_msgs_dds)
+#   holdwatch_transport            makeTransport(name): links every backend that was built
+# Each backend owns its converter file (<transport>_converters.cpp). Backend headers include no
+# middleware headers (pimpl), so users of the factory need only this directory.
+add_library(holdwatch_transport_inprocess STATIC transport.cpp inprocess_transport.cpp)
+target_include_directories(holdwatch_transport_inprocess PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(holdwatch_transport_inprocess PUBLIC Threads::Threads)
+holdwatch_project_target(holdwatch_transport_inprocess)
+
+add_library(holdwatch_transport STATIC transport_factory.cpp)
+target_link_libraries(holdwatch_transport PUBLIC holdwatch_transport_inprocess)
+holdwatch_project_target(holdwatch_transport)
+
+foreach(backend ros lcm dds)
+  if(TARGET holdwatch_msgs_${backend})
+    set(lib holdwatch_transport_${backend})
+    add_library(${lib} STATIC ${backend}_transport.cpp ${backend}_converters.cpp)
+    target_link_libraries(${lib} PUBLIC holdwatch_transport_inprocess
+                          PRIVATE holdwatch_msgs_${backend})
+    holdwatch_project_target(${lib})
+    string(TOUPPER ${backend} BACKEND)
+    target_link_libraries(holdwatch_transport PUBLIC ${lib})
+    target_compile_definitions(holdwatch_transport PRIVATE HOLDWATCH_HAVE_${BACKEND}=1)
+  endif()
+endforeach()

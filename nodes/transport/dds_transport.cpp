@@ -1,0 +1,295 @@
+#include "nodes/transport/dds_transport.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <holdwatchPubSubTypes.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "nodes/transport/dds_converters.hpp"
+
+namespace holdwatch::nodes::transport {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+constexpr std::int32_t kReliableDepth = 10000;
+constexpr std::int32_t kSensorDepth = 10;
+
+// Wire type -> its generated TopicDataType.
+template <class W>
+struct PubSubTypeOf;
+#define HOLDWATCH_DDS_PUBSUB(NS, T)                  \
+  template <>                                        \
+  struct PubSubTypeOf<dds_types::NS::T> {            \
+    using type = dds_types::NS::T##PubSubType;       \
+  };
+HOLDWATCH_DDS_PUBSUB(sensor_msgs, Imu)
+HOLDWATCH_DDS_PUBSUB(sensor_msgs, FluidPressure)
+HOLDWATCH_DDS_PUBSUB(diagnostic_msgs, DiagnosticArray)
+HOLDWATCH_DDS_PUBSUB(rosgraph_msgs, Clock)
+HOLDWATCH_DDS_PUBSUB(holdwatch_msgs, CargoState)
+HOLDWATCH_DDS_PUBSUB(holdwatch_msgs, CargoForecast)
+HOLDWATCH_DDS_PUBSUB(holdwatch_msgs, StabilityWarning)
+HOLDWATCH_DDS_PUBSUB(holdwatch_msgs, StabilityAck)
+HOLDWATCH_DDS_PUBSUB(holdwatch_msgs, Truth)
+#undef HOLDWATCH_DDS_PUBSUB
+
+eprosima::fastrtps::rtps::Locator_t loopbackUdp() {
+  eprosima::fastrtps::rtps::Locator_t loc;
+  loc.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(loc, 127, 0, 0, 1);
+  return loc;  // port 0: Fast DDS fills in the well-known ports of the domain
+}
+
+fdds::DomainParticipantQos loopbackParticipantQos(const DdsOptions& o) {
+  fdds::DomainParticipantQos pqos;
+  pqos.name(o.participant_name);
+  pqos.transport().use_builtin_transports = false;
+  if (o.shared_memory) {
+    pqos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  }
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.push_back("127.0.0.1");
+  pqos.transport().user_transports.push_back(udp);
+  pqos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(loopbackUdp());
+  pqos.wire_protocol().builtin.initialPeersList.push_back(loopbackUdp());
+  if (!o.shared_memory) pqos.wire_protocol().default_unicast_locator_list.push_back(loopbackUdp());
+  return pqos;
+}
+
+fdds::DataWriterQos writerQos(Qos qos) {
+  fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
+  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  if (qos == Qos::kReliable) {
+    q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+    q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 100000000u);
+    q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+    q.resource_limits().max_samples = kReliableDepth;
+    q.resource_limits().max_instances = 1;
+    q.resource_limits().max_samples_per_instance = kReliableDepth;
+    q.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+  } else {
+    q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+    q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+    q.history().depth = kSensorDepth;
+  }
+  return q;
+}
+
+fdds::DataReaderQos readerQos(Qos qos) {
+  fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
+  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  if (qos == Qos::kReliable) {
+    q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+    q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+    q.resource_limits().max_samples = kReliableDepth;
+    q.resource_limits().max_instances = 1;
+    q.resource_limits().max_samples_per_instance = kReliableDepth;
+  } else {
+    q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+    q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+    q.history().depth = kSensorDepth;
+  }
+  return q;
+}
+}  // namespace
+
+struct DdsTransport::Impl {
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::Publisher* publisher = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  std::map<std::string, fdds::Topic*> topics;
+  std::map<std::string, fdds::DataWriter*> writers;
+  std::vector<std::unique_ptr<fdds::DataReaderListener>> listeners;
+
+  std::mutex mutex;  // guards queue
+  std::condition_variable arrived;
+  std::deque<std::function<void()>> queue;
+  std::atomic<std::uint64_t> published{0}, delivered{0}, rejected{0};
+
+  void enqueue(std::function<void()> f) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      queue.push_back(std::move(f));
+    }
+    arrived.notify_all();
+  }
+
+  template <class W>
+  fdds::Topic* topicFor(const std::string& name) {
+    auto it = topics.find(name);
+    if (it != topics.end()) return it->second;
+    fdds::TypeSupport type(new typename PubSubTypeOf<W>::type());
+    if (!participant->find_type(type.get_type_name())) {
+      if (type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
+        throw std::runtime_error("DDS: cannot register type " + type.get_type_name());
+      }
+    }
+    fdds::Topic* t = participant->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    if (!t) throw std::runtime_error("DDS: cannot create topic '" + name + "'");
+    topics.emplace(name, t);
+    return t;
+  }
+
+  template <class M, class W>
+  class ReaderListener final : public fdds::DataReaderListener {
+   public:
+    ReaderListener(Impl* impl, Callback<M> cb)
+        : impl_(impl), cb_(std::make_shared<Callback<M>>(std::move(cb))) {}
+
+    void on_data_available(fdds::DataReader* reader) override {
+      W sample;
+      fdds::SampleInfo info;
+      while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;
+        std::shared_ptr<const M> m;
+        try {
+          m = std::make_shared<const M>(DdsConverter::fromMessage(sample));
+        } catch (const std::invalid_argument&) {
+          ++impl_->rejected;
+          continue;
+        }
+        auto cb = cb_;
+        impl_->enqueue([cb, m] { (*cb)(*m); });
+      }
+    }
+
+   private:
+    Impl* impl_;
+    std::shared_ptr<Callback<M>> cb_;
+  };
+
+  ~Impl() {
+    if (!participant) return;
+    participant->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+  }
+};
+
+
+DdsTransport::DdsTransport(const DdsOptions& options) : impl_(std::make_unique<Impl>()) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  const auto domain = static_cast<fdds::DomainId_t>(options.domain_id);
+  if (!options.profile_file.empty()) {
+    if (factory->load_XML_profiles_file(options.profile_file) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("DDS: cannot load XML profiles '" + options.profile_file + "'");
+    }
+    // PARTICIPANT_QOS_DEFAULT itself: a copy would lose the XML default profile (multicast!).
+    impl_->participant = factory->create_participant(domain, fdds::PARTICIPANT_QOS_DEFAULT);
+  } else {
+    impl_->participant = factory->create_participant(domain, loopbackParticipantQos(options));
+  }
+  if (!impl_->participant) throw std::runtime_error("DDS: cannot create the participant");
+  impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!impl_->publisher || !impl_->subscriber) {
+    throw std::runtime_error("DDS: cannot create publisher/subscriber");
+  }
+}
+
+DdsTransport::~DdsTransport() = default;
+
+template <class M>
+void DdsTransport::advertiseT(const std::string& topic, Qos qos) {
+  using Wire = decltype(DdsConverter::toMessage(std::declval<const M&>()));
+  if (impl_->writers.count(topic)) return;
+  fdds::Topic* t = impl_->topicFor<Wire>(topic);
+  fdds::DataWriter* w = impl_->publisher->create_datawriter(t, writerQos(qos));
+  if (!w) throw std::runtime_error("DDS: cannot create a writer for '" + topic + "'");
+  impl_->writers.emplace(topic, w);
+}
+
+template <class M>
+void DdsTransport::publishT(const std::string& topic, Qos qos, const M& m) {
+  advertiseT<M>(topic, qos);
+  try {
+    auto wire = DdsConverter::toMessage(m);
+    if (!impl_->writers.at(topic)->write(&wire)) {
+      ++impl_->rejected;
+      return;
+    }
+    ++impl_->published;
+  } catch (const std::invalid_argument&) {
+    ++impl_->rejected;
+    throw;
+  }
+}
+
+template <class M>
+void DdsTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb) {
+  using Wire = decltype(DdsConverter::toMessage(std::declval<const M&>()));
+  fdds::Topic* t = impl_->topicFor<Wire>(topic);
+  auto listener = std::make_unique<Impl::ReaderListener<M, Wire>>(impl_.get(), std::move(cb));
+  fdds::DataReader* r = impl_->subscriber->create_datareader(t, readerQos(qos), listener.get());
+  if (!r) throw std::runtime_error("DDS: cannot create a reader for '" + topic + "'");
+  impl_->listeners.push_back(std::move(listener));
+}
+
+#define HOLDWATCH_DDS_DEFINE(T) HOLDWATCH_TRANSPORT_DEFINE_OVERRIDE_FOR(DdsTransport, T)
+HOLDWATCH_TOPIC_MESSAGES(HOLDWATCH_DDS_DEFINE)
+#undef HOLDWATCH_DDS_DEFINE
+
+std::size_t DdsTransport::spinOnce() {
+  std::deque<std::function<void()>> batch;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    batch.swap(impl_->queue);
+  }
+  for (auto& f : batch) f();
+  impl_->delivered += batch.size();
+  return batch.size();
+}
+
+std::size_t DdsTransport::spinFor(std::chrono::nanoseconds timeout) {
+  {
+    std::unique_lock<std::mutex> lock(impl_->mutex);
+    impl_->arrived.wait_for(lock, timeout, [&] { return !impl_->queue.empty(); });
+  }
+  return spinOnce();
+}
+
+bool DdsTransport::waitForSubscribers(const std::string& topic, std::size_t count,
+                                      std::chrono::nanoseconds timeout) {
+  auto it = impl_->writers.find(topic);
+  if (it == impl_->writers.end()) {
+    throw std::logic_error("waitForSubscribers: advertise '" + topic + "' first");
+  }
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (true) {
+    fdds::PublicationMatchedStatus status;
+    it->second->get_publication_matched_status(status);
+    if (status.current_count >= 0 && static_cast<std::size_t>(status.current_count) >= count) {
+      return true;
+    }
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+TransportStats DdsTransport::stats() const {
+  return {impl_->published.load(), impl_->delivered.load(), impl_->rejected.load()};
+}
+
+}  // namespace holdwatch::nodes::transport

@@ -1,0 +1,157 @@
+#include "nodes/transport/ros_transport.hpp"
+
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "nodes/transport/ros_converters.hpp"
+
+namespace holdwatch::nodes::transport {
+
+namespace {
+constexpr std::uint32_t kReliableQueue = 10000;
+constexpr std::uint32_t kSensorQueue = 10;
+
+std::uint32_t queueSize(Qos qos) { return qos == Qos::kReliable ? kReliableQueue : kSensorQueue; }
+
+std::mutex g_init_mutex;
+std::string g_master_uri;  // empty until ros::init
+
+void initRosOnce(const RosOptions& options) {
+  std::string uri = options.master_uri;
+  if (uri.empty()) {
+    const char* env = std::getenv("ROS_MASTER_URI");
+    uri = env && *env ? env : "http://127.0.0.1:11311";
+  }
+  std::lock_guard<std::mutex> lock(g_init_mutex);
+  if (!g_master_uri.empty()) {
+    if (uri != g_master_uri) {
+      throw std::runtime_error("ROS is already initialised with master " + g_master_uri +
+                               "; cannot use " + uri + " in the same process");
+    }
+    return;
+  }
+  ros::M_string remappings{{"__master", uri}, {"__ip", "127.0.0.1"}};
+  ros::init(remappings, options.node_name, ros::init_options::NoSigintHandler);
+  g_master_uri = uri;
+}
+}  // namespace
+
+struct RosTransport::Impl {
+  ros::CallbackQueue queue;  // declared first: outlives the subscribers that use it
+  std::unique_ptr<ros::NodeHandle> nh;
+  std::map<std::string, ros::Publisher> publishers;
+  std::vector<ros::Subscriber> subscribers;
+  std::atomic<std::uint64_t> published{0}, delivered{0}, rejected{0};
+
+  ~Impl() {
+    for (auto& s : subscribers) s.shutdown();
+    for (auto& [name, p] : publishers) p.shutdown();
+    queue.disable();
+    queue.clear();
+  }
+};
+
+RosTransport::RosTransport(const RosOptions& options) : impl_(std::make_unique<Impl>()) {
+  initRosOnce(options);
+  const auto deadline = std::chrono::steady_clock::now() + options.master_timeout;
+  while (!ros::master::check()) {
+    if (std::chrono::steady_clock::now() >= deadline) {
+      throw std::runtime_error("no ROS master at " + ros::master::getURI() + " after " +
+                               std::to_string(options.master_timeout.count()) + " ms");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  impl_->nh = std::make_unique<ros::NodeHandle>();
+  impl_->nh->setCallbackQueue(&impl_->queue);
+}
+
+RosTransport::~RosTransport() = default;
+
+template <class M>
+void RosTransport::advertiseT(const std::string& topic, Qos qos) {
+  using Wire = decltype(RosConverter::toMessage(std::declval<const M&>()));
+  if (impl_->publishers.count(topic)) return;
+  impl_->publishers.emplace(topic, impl_->nh->advertise<Wire>(topic, queueSize(qos)));
+}
+
+template <class M>
+void RosTransport::publishT(const std::string& topic, Qos qos, const M& m) {
+  advertiseT<M>(topic, qos);
+  try {
+    const auto wire = RosConverter::toMessage(m);
+    impl_->publishers.at(topic).publish(wire);
+    ++impl_->published;
+  } catch (const std::invalid_argument&) {
+    ++impl_->rejected;
+    throw;
+  }
+}
+
+template <class M>
+void RosTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb) {
+  using Wire = decltype(RosConverter::toMessage(std::declval<const M&>()));
+  Impl* impl = impl_.get();
+  boost::function<void(const typename Wire::ConstPtr&)> f =
+      [impl, cb = std::move(cb)](const typename Wire::ConstPtr& wire) {
+        M m;
+        try {
+          m = RosConverter::fromMessage(*wire);
+        } catch (const std::invalid_argument&) {
+          ++impl->rejected;
+          return;
+        }
+        ++impl->delivered;
+        cb(m);
+      };
+  ros::SubscribeOptions ops;
+  ops.template init<Wire>(topic, queueSize(qos), f);
+  ops.callback_queue = &impl_->queue;
+  ops.transport_hints = ros::TransportHints().tcpNoDelay();
+  impl_->subscribers.push_back(impl_->nh->subscribe(ops));
+}
+
+#define HOLDWATCH_ROS_DEFINE(T) HOLDWATCH_TRANSPORT_DEFINE_OVERRIDE_FOR(RosTransport, T)
+HOLDWATCH_TOPIC_MESSAGES(HOLDWATCH_ROS_DEFINE)
+#undef HOLDWATCH_ROS_DEFINE
+
+std::size_t RosTransport::spinOnce() {
+  const auto before = impl_->delivered.load();
+  impl_->queue.callAvailable(ros::WallDuration(0));
+  return static_cast<std::size_t>(impl_->delivered.load() - before);
+}
+
+std::size_t RosTransport::spinFor(std::chrono::nanoseconds timeout) {
+  const auto before = impl_->delivered.load();
+  ros::WallDuration wait;
+  wait.fromNSec(timeout.count());
+  impl_->queue.callAvailable(wait);
+  return static_cast<std::size_t>(impl_->delivered.load() - before);
+}
+
+bool RosTransport::waitForSubscribers(const std::string& topic, std::size_t count,
+                                      std::chrono::nanoseconds timeout) {
+  auto it = impl_->publishers.find(topic);
+  if (it == impl_->publishers.end()) {
+    throw std::logic_error("waitForSubscribers: advertise '" + topic + "' first");
+  }
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (it->second.getNumSubscribers() < count) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+TransportStats RosTransport::stats() const {
+  return {impl_->published.load(), impl_->delivered.load(), impl_->rejected.load()};
+}
+
+}  // namespace holdwatch::nodes::transport

@@ -23,12 +23,16 @@ namespace holdwatch::nodes::msg {
 
 using TimeNs = std::int64_t;  // [ns]
 
-constexpr double toSeconds(TimeNs t_ns) { return static_cast<double>(t_ns) * 1e-9; }
+constexpr double toSeconds(TimeNs t_ns) {
+  return static_cast<double>(t_ns) * 1e-9;
+}
 // Rounds to the nearest nanosecond.
-inline TimeNs fromSeconds(double t_s) { return static_cast<TimeNs>(std::llround(t_s * 1e9)); }
+inline TimeNs fromSeconds(double t_s) {
+  return static_cast<TimeNs>(std::llround(t_s * 1e9));
+}
 
 struct Header {
-  std::uint32_t seq = 0;  // [-] sequence number (ROS may overwrite it on publish)
+  std::uint32_t seq = 0;  // [-] sequence number (roscpp replaces it with its own counter)
   TimeNs stamp_ns = 0;    // [ns] time of the data
   std::string frame_id;   // [-] frame the data refer to
 };
@@ -51,19 +55,19 @@ using Covariance3 = std::array<double, 9>;  // row-major 3x3 about x, y, z; [0] 
 // /hull/imu (10-100 Hz).
 struct Imu {
   Header header;
-  Quaternion orientation;                            // [-] orientation of the IMU frame
-  Covariance3 orientation_covariance_rad2{};         // [rad^2]
-  Vector3 angular_velocity_rad_s;                    // [rad/s]
-  Covariance3 angular_velocity_covariance_rad2_s2{}; // [rad^2/s^2]
-  Vector3 linear_acceleration_m_s2;                  // [m/s^2]
-  Covariance3 linear_acceleration_covariance_m2_s4{};// [m^2/s^4]
+  Quaternion orientation;                              // [-] orientation of the IMU frame
+  Covariance3 orientation_covariance_rad2{};           // [rad^2]
+  Vector3 angular_velocity_rad_s;                      // [rad/s]
+  Covariance3 angular_velocity_covariance_rad2_s2{};   // [rad^2/s^2]
+  Vector3 linear_acceleration_m_s2;                    // [m/s^2]
+  Covariance3 linear_acceleration_covariance_m2_s4{};  // [m^2/s^4]
 };
 
 // /hold/<k>/pore_pressure/<j> (1-10 Hz).
 struct FluidPressure {
-  Header header;                // frame_id: sensor location
-  double fluid_pressure_pa = 0; // [Pa] absolute pressure
-  double variance_pa2 = 0;      // [Pa^2] 0 = unknown
+  Header header;                 // frame_id: sensor location
+  double fluid_pressure_pa = 0;  // [Pa] absolute pressure
+  double variance_pa2 = 0;       // [Pa^2] 0 = unknown
 };
 
 struct KeyValue {
@@ -96,35 +100,36 @@ enum class ModelHealth : std::uint8_t { kOk = 0, kDegraded = 1, kFailed = 2 };
 
 // /cargo/<k>/state (>= 1 Hz).
 struct CargoState {
-  Header header;                        // stamp: model time of the nowcast; frame_id "hold_<k>"
-  std::int32_t hold_index = 0;          // [-] hold number k (0-based)
-  double liquefied_fraction = 0;        // [-] 0..1 of the cargo mass
-  double mean_saturation = 0;           // [-] 0..1 of the pore space
-  double cog_shift_y_m = 0;             // [m] transverse shift of the cargo CoG
-  double cog_shift_z_m = 0;             // [m] vertical shift of the cargo CoG
-  double cargo_moment_nm = 0;           // [N m] heeling moment about x from the cargo shift
-  std::vector<double> pore_pressure_pa; // [Pa] modelled excess pore pressure, one per sensor
+  Header header;                         // stamp: model time of the nowcast; frame_id "hold_<k>"
+  std::int32_t hold_index = 0;           // [-] hold number k (0-based)
+  double liquefied_fraction = 0;         // [-] 0..1 of the cargo mass
+  double mean_saturation = 0;            // [-] 0..1 of the pore space
+  double cog_shift_y_m = 0;              // [m] transverse shift of the cargo CoG
+  double cog_shift_z_m = 0;              // [m] vertical shift of the cargo CoG
+  double cargo_moment_nm = 0;            // [N m] heeling moment about x from the cargo shift
+  std::vector<double> pore_pressure_pa;  // [Pa] modelled excess pore pressure, one per sensor
   ModelHealth model_health = ModelHealth::kOk;
 };
 
 struct ThresholdForecast {
-  std::string name;                      // e.g. "heel_angle_rad>0.209"
-  double probability = 0;                // [-] of crossing within the horizon
-  double time_to_crossing_s_p10 = 0;     // [s] after header.stamp; +inf: no crossing
-  double time_to_crossing_s_p50 = 0;     // [s]
-  double time_to_crossing_s_p90 = 0;     // [s]
+  std::string name;                   // e.g. "heel_angle_rad>0.209"
+  double probability = 0;             // [-] of crossing within the horizon
+  double time_to_crossing_s_p10 = 0;  // [s] after header.stamp; +inf: no crossing
+  double time_to_crossing_s_p50 = 0;  // [s]
+  double time_to_crossing_s_p90 = 0;  // [s]
 };
 
 // /cargo/forecast. Invariant: every vector has times_s.size() entries (LCM refuses otherwise).
 struct CargoForecast {
-  Header header;                          // stamp: model time the forecast starts from
-  double horizon_s = 0;                   // [s]
-  std::vector<double> times_s;            // [s] after header.stamp (n)
-  std::vector<double> liquefied_fraction_p10, liquefied_fraction_p50, liquefied_fraction_p90;  // [-]
-  std::vector<double> heeling_moment_nm_p10, heeling_moment_nm_p50, heeling_moment_nm_p90;     // [N m]
-  std::vector<double> heel_angle_rad_p10, heel_angle_rad_p50, heel_angle_rad_p90;              // [rad]
+  Header header;                // stamp: model time the forecast starts from
+  double horizon_s = 0;         // [s]
+  std::vector<double> times_s;  // [s] after header.stamp (n)
+  std::vector<double> liquefied_fraction_p10, liquefied_fraction_p50,
+      liquefied_fraction_p90;                                                               // [-]
+  std::vector<double> heeling_moment_nm_p10, heeling_moment_nm_p50, heeling_moment_nm_p90;  // [N m]
+  std::vector<double> heel_angle_rad_p10, heel_angle_rad_p50, heel_angle_rad_p90;           // [rad]
   std::vector<double> residual_gz_area_mrad_p10, residual_gz_area_mrad_p50,
-      residual_gz_area_mrad_p90;                                                             // [m rad]
+      residual_gz_area_mrad_p90;  // [m rad]
   std::vector<ThresholdForecast> thresholds;
 };
 
@@ -186,9 +191,15 @@ struct Truth {
 
 // ---- equality (exact; NaN != NaN as usual)
 namespace detail {
-inline auto tie(const Header& m) { return std::tie(m.seq, m.stamp_ns, m.frame_id); }
-inline auto tie(const Vector3& m) { return std::tie(m.x, m.y, m.z); }
-inline auto tie(const Quaternion& m) { return std::tie(m.x, m.y, m.z, m.w); }
+inline auto tie(const Header& m) {
+  return std::tie(m.seq, m.stamp_ns, m.frame_id);
+}
+inline auto tie(const Vector3& m) {
+  return std::tie(m.x, m.y, m.z);
+}
+inline auto tie(const Quaternion& m) {
+  return std::tie(m.x, m.y, m.z, m.w);
+}
 inline auto tie(const Imu& m) {
   return std::tie(m.header, m.orientation, m.orientation_covariance_rad2, m.angular_velocity_rad_s,
                   m.angular_velocity_covariance_rad2_s2, m.linear_acceleration_m_s2,
@@ -197,12 +208,18 @@ inline auto tie(const Imu& m) {
 inline auto tie(const FluidPressure& m) {
   return std::tie(m.header, m.fluid_pressure_pa, m.variance_pa2);
 }
-inline auto tie(const KeyValue& m) { return std::tie(m.key, m.value); }
+inline auto tie(const KeyValue& m) {
+  return std::tie(m.key, m.value);
+}
 inline auto tie(const DiagnosticStatus& m) {
   return std::tie(m.level, m.name, m.message, m.hardware_id, m.values);
 }
-inline auto tie(const DiagnosticArray& m) { return std::tie(m.header, m.status); }
-inline auto tie(const Clock& m) { return std::tie(m.clock_ns); }
+inline auto tie(const DiagnosticArray& m) {
+  return std::tie(m.header, m.status);
+}
+inline auto tie(const Clock& m) {
+  return std::tie(m.clock_ns);
+}
 inline auto tie(const CargoState& m) {
   return std::tie(m.header, m.hold_index, m.liquefied_fraction, m.mean_saturation, m.cog_shift_y_m,
                   m.cog_shift_z_m, m.cargo_moment_nm, m.pore_pressure_pa, m.model_health);
@@ -229,12 +246,18 @@ inline auto tie(const StabilityAck& m) {
 inline auto tie(const HoldTruth& m) {
   return std::tie(m.hold_index, m.liquefied_fraction, m.cargo_moment_nm);
 }
-inline auto tie(const Truth& m) { return std::tie(m.header, m.roll_rad, m.heel_rad, m.holds); }
+inline auto tie(const Truth& m) {
+  return std::tie(m.header, m.roll_rad, m.heel_rad, m.holds);
+}
 }  // namespace detail
 
-#define HOLDWATCH_MSG_EQUALITY(T)                                                          \
-  inline bool operator==(const T& a, const T& b) { return detail::tie(a) == detail::tie(b); } \
-  inline bool operator!=(const T& a, const T& b) { return !(a == b); }
+#define HOLDWATCH_MSG_EQUALITY(T)                  \
+  inline bool operator==(const T& a, const T& b) { \
+    return detail::tie(a) == detail::tie(b);       \
+  }                                                \
+  inline bool operator!=(const T& a, const T& b) { \
+    return !(a == b);                              \
+  }
 HOLDWATCH_MSG_EQUALITY(Header)
 HOLDWATCH_MSG_EQUALITY(Vector3)
 HOLDWATCH_MSG_EQUALITY(Quaternion)

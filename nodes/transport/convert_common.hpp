@@ -62,12 +62,11 @@ inline void checkForecastLengths(const msg::CargoForecast& f) {
        {&f.liquefied_fraction_p10, &f.liquefied_fraction_p50, &f.liquefied_fraction_p90,
         &f.heeling_moment_nm_p10, &f.heeling_moment_nm_p50, &f.heeling_moment_nm_p90,
         &f.heel_angle_rad_p10, &f.heel_angle_rad_p50, &f.heel_angle_rad_p90,
-        &f.residual_gz_area_mrad_p10, &f.residual_gz_area_mrad_p50,
-        &f.residual_gz_area_mrad_p90}) {
+        &f.residual_gz_area_mrad_p10, &f.residual_gz_area_mrad_p50, &f.residual_gz_area_mrad_p90}) {
     if (v->size() != n) {
-      throw std::invalid_argument("CargoForecast: every percentile array needs times_s.size() = " +
-                                  std::to_string(n) + " entries, one has " +
-                                  std::to_string(v->size()));
+      throw std::invalid_argument(
+          "CargoForecast: every percentile array needs times_s.size() = " + std::to_string(n) +
+          " entries, one has " + std::to_string(v->size()));
     }
   }
 }

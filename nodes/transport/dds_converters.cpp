@@ -18,7 +18,9 @@ gm::Vector3 toDds(const msg::Vector3& v) {
   r.z(v.z);
   return r;
 }
-msg::Vector3 fromDds(const gm::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+msg::Vector3 fromDds(const gm::Vector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 }  // namespace
 
 dds_types::std_msgs::Time DdsConverter::toMessage(msg::TimeNs t_ns) {

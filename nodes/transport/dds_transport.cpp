@@ -1,5 +1,13 @@
 #include "nodes/transport/dds_transport.hpp"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <holdwatchPubSubTypes.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -10,14 +18,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
-#include <holdwatchPubSubTypes.h>
-
-#include <atomic>
-#include <condition_variable>
-#include <deque>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -39,10 +39,10 @@ constexpr std::int32_t kSensorDepth = 10;
 // Wire type -> its generated TopicDataType.
 template <class W>
 struct PubSubTypeOf;
-#define HOLDWATCH_DDS_PUBSUB(NS, T)                  \
-  template <>                                        \
-  struct PubSubTypeOf<dds_types::NS::T> {            \
-    using type = dds_types::NS::T##PubSubType;       \
+#define HOLDWATCH_DDS_PUBSUB(NS, T)            \
+  template <>                                  \
+  struct PubSubTypeOf<dds_types::NS::T> {      \
+    using type = dds_types::NS::T##PubSubType; \
   };
 HOLDWATCH_DDS_PUBSUB(sensor_msgs, Imu)
 HOLDWATCH_DDS_PUBSUB(sensor_msgs, FluidPressure)
@@ -187,7 +187,6 @@ struct DdsTransport::Impl {
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
   }
 };
-
 
 DdsTransport::DdsTransport(const DdsOptions& options) : impl_(std::make_unique<Impl>()) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();

@@ -38,7 +38,9 @@ void InProcessBus::detach(InProcessTransport* endpoint) {
 InProcessTransport::InProcessTransport(std::shared_ptr<InProcessBus> bus)
     : bus_(bus ? std::move(bus) : std::make_shared<InProcessBus>()) {}
 
-InProcessTransport::~InProcessTransport() { bus_->detach(this); }
+InProcessTransport::~InProcessTransport() {
+  bus_->detach(this);
+}
 
 template <class M>
 void InProcessTransport::advertiseT(const std::string& topic, Qos) {

@@ -15,7 +15,9 @@ holdwatch_lcm::Vector3 toLcm(const msg::Vector3& v) {
   r.z = v.z;
   return r;
 }
-msg::Vector3 fromLcm(const holdwatch_lcm::Vector3& v) { return {v.x, v.y, v.z}; }
+msg::Vector3 fromLcm(const holdwatch_lcm::Vector3& v) {
+  return {v.x, v.y, v.z};
+}
 
 template <class A>
 void copyCov(const A& from, double (&to)[9]) {
@@ -136,7 +138,9 @@ holdwatch_lcm::Clock LcmConverter::toMessage(const msg::Clock& m) {
   r.clock = toMessage(m.clock_ns);
   return r;
 }
-msg::Clock LcmConverter::fromMessage(const holdwatch_lcm::Clock& m) { return {fromMessage(m.clock)}; }
+msg::Clock LcmConverter::fromMessage(const holdwatch_lcm::Clock& m) {
+  return {fromMessage(m.clock)};
+}
 
 holdwatch_lcm::CargoState LcmConverter::toMessage(const msg::CargoState& m) {
   holdwatch_lcm::CargoState r;
@@ -298,7 +302,8 @@ msg::Truth LcmConverter::fromMessage(const holdwatch_lcm::Truth& m) {
   r.header = fromMessage(m.header);
   r.roll_rad = m.roll;
   r.heel_rad = m.heel;
-  for (const auto& h : m.holds) r.holds.push_back({h.hold_index, h.liquefied_fraction, h.cargo_moment});
+  for (const auto& h : m.holds)
+    r.holds.push_back({h.hold_index, h.liquefied_fraction, h.cargo_moment});
   return r;
 }
 

@@ -1,7 +1,6 @@
 #include "nodes/transport/lcm_transport.hpp"
 
 #include <lcm/lcm-cpp.hpp>
-
 #include <stdexcept>
 #include <vector>
 
@@ -88,8 +87,7 @@ void LcmTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb)
   auto handler = std::make_unique<Handler<M, Wire>>(std::move(cb), &impl_->stats.delivered,
                                                     &impl_->stats.rejected);
   // The channel is a regular expression to LCM; validated topic names contain no metacharacters.
-  lcm::Subscription* sub =
-      impl_->lcm.subscribe(topic, &Handler<M, Wire>::handle, handler.get());
+  lcm::Subscription* sub = impl_->lcm.subscribe(topic, &Handler<M, Wire>::handle, handler.get());
   if (!sub) throw std::runtime_error("LCM could not subscribe to '" + topic + "'");
   sub->setQueueCapacity(qos == Qos::kReliable ? 100000 : 10);
   impl_->handlers.push_back(std::move(handler));
@@ -120,6 +118,8 @@ bool LcmTransport::waitForSubscribers(const std::string&, std::size_t, std::chro
   return true;
 }
 
-TransportStats LcmTransport::stats() const { return impl_->stats; }
+TransportStats LcmTransport::stats() const {
+  return impl_->stats;
+}
 
 }  // namespace holdwatch::nodes::transport

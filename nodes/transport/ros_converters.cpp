@@ -14,7 +14,9 @@ geometry_msgs::Vector3 toRos(const msg::Vector3& v) {
   r.z = v.z;
   return r;
 }
-msg::Vector3 fromRos(const geometry_msgs::Vector3& v) { return {v.x, v.y, v.z}; }
+msg::Vector3 fromRos(const geometry_msgs::Vector3& v) {
+  return {v.x, v.y, v.z};
+}
 
 template <class A, class B>
 void copyArray(const A& from, B& to) {
@@ -26,7 +28,9 @@ ros::Time RosConverter::toMessage(msg::TimeNs t_ns) {
   const auto t = convert::splitStamp(t_ns);
   return ros::Time(t.sec, t.nsec);
 }
-msg::TimeNs RosConverter::fromMessage(const ros::Time& t) { return convert::joinStamp(t.sec, t.nsec); }
+msg::TimeNs RosConverter::fromMessage(const ros::Time& t) {
+  return convert::joinStamp(t.sec, t.nsec);
+}
 
 std_msgs::Header RosConverter::toMessage(const msg::Header& m) {
   std_msgs::Header r;
@@ -270,7 +274,8 @@ msg::Truth RosConverter::fromMessage(const holdwatch_msgs::Truth& m) {
   r.header = fromMessage(m.header);
   r.roll_rad = m.roll;
   r.heel_rad = m.heel;
-  for (const auto& h : m.holds) r.holds.push_back({h.hold_index, h.liquefied_fraction, h.cargo_moment});
+  for (const auto& h : m.holds)
+    r.holds.push_back({h.hold_index, h.liquefied_fraction, h.cargo_moment});
   return r;
 }
 

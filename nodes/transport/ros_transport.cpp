@@ -19,7 +19,9 @@ namespace {
 constexpr std::uint32_t kReliableQueue = 10000;
 constexpr std::uint32_t kSensorQueue = 10;
 
-std::uint32_t queueSize(Qos qos) { return qos == Qos::kReliable ? kReliableQueue : kSensorQueue; }
+std::uint32_t queueSize(Qos qos) {
+  return qos == Qos::kReliable ? kReliableQueue : kSensorQueue;
+}
 
 std::mutex g_init_mutex;
 std::string g_master_uri;  // empty until ros::init

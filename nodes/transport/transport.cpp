@@ -15,17 +15,33 @@ const char* toString(Qos qos) {
 }
 
 namespace topics {
-Topic<msg::Imu> hullImu() { return {"/hull/imu"}; }
+Topic<msg::Imu> hullImu() {
+  return {"/hull/imu"};
+}
 Topic<msg::FluidPressure> porePressure(int hold, int sensor) {
   return {"/hold/" + std::to_string(hold) + "/pore_pressure/" + std::to_string(sensor)};
 }
-Topic<msg::CargoState> cargoState(int hold) { return {"/cargo/" + std::to_string(hold) + "/state"}; }
-Topic<msg::CargoForecast> cargoForecast() { return {"/cargo/forecast"}; }
-Topic<msg::StabilityWarning> stabilityWarning() { return {"/stability/warning"}; }
-Topic<msg::StabilityAck> stabilityAck() { return {"/stability/ack"}; }
-Topic<msg::DiagnosticArray> diagnostics() { return {"/diagnostics"}; }
-Topic<msg::Truth> truth() { return {"/truth/state"}; }
-Topic<msg::Clock> clock() { return {"/clock"}; }
+Topic<msg::CargoState> cargoState(int hold) {
+  return {"/cargo/" + std::to_string(hold) + "/state"};
+}
+Topic<msg::CargoForecast> cargoForecast() {
+  return {"/cargo/forecast"};
+}
+Topic<msg::StabilityWarning> stabilityWarning() {
+  return {"/stability/warning"};
+}
+Topic<msg::StabilityAck> stabilityAck() {
+  return {"/stability/ack"};
+}
+Topic<msg::DiagnosticArray> diagnostics() {
+  return {"/diagnostics"};
+}
+Topic<msg::Truth> truth() {
+  return {"/truth/state"};
+}
+Topic<msg::Clock> clock() {
+  return {"/clock"};
+}
 }  // namespace topics
 
 void validateTopicName(const std::string& name) {
@@ -49,7 +65,8 @@ void validateTopicName(const std::string& name) {
     if (segment_start && digit) {
       std::size_t j = i;
       while (j < name.size() && name[j] >= '0' && name[j] <= '9') ++j;
-      if (j < name.size() && name[j] != '/') fail("a segment starting with a digit must be a number");
+      if (j < name.size() && name[j] != '/')
+        fail("a segment starting with a digit must be a number");
     }
     segment_start = false;
   }

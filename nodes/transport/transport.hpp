@@ -8,11 +8,12 @@
 //  * Callbacks run only inside spinOnce()/spinFor(), on the thread that calls them, one at a
 //    time, in arrival order (in-process: publish order, then subscription order). The node owns
 //    its loop and decides when to spin; nothing runs behind its back.
-//  * A message that cannot be converted (bad enum value, inconsistent array lengths, NaN where
-//    not allowed is *not* refused: values pass through) is dropped and counted in
-//    stats().rejected; a transport never throws from spin because of remote data.
-//  * Mistakes of the caller throw at once: a malformed topic name, or the same topic used with
-//    two message types or two QoS profiles (std::invalid_argument).
+//  * A received message that cannot be converted (enum value out of range, inconsistent array
+//    lengths) is dropped and counted in stats().rejected; spin never throws because of remote
+//    data. Values are not judged here (NaN passes through): that is the node's job.
+//  * Mistakes of the caller throw std::invalid_argument at once: a malformed topic name, the
+//    same topic used with two message types or two QoS profiles, or a message the wire format
+//    cannot carry (negative stamp, forecast arrays of unequal length; also counted as rejected).
 //
 // Topic names are ROS names ("/hull/imu"); LCM channels and DDS topics use the same strings.
 #pragma once
@@ -68,15 +69,15 @@ struct Topic {
 
 // The topics of the system.md topic table.
 namespace topics {
-Topic<msg::Imu> hullImu();                                 // /hull/imu
+Topic<msg::Imu> hullImu();                                     // /hull/imu
 Topic<msg::FluidPressure> porePressure(int hold, int sensor);  // /hold/<k>/pore_pressure/<j>
-Topic<msg::CargoState> cargoState(int hold);               // /cargo/<k>/state
-Topic<msg::CargoForecast> cargoForecast();                 // /cargo/forecast
-Topic<msg::StabilityWarning> stabilityWarning();           // /stability/warning
-Topic<msg::StabilityAck> stabilityAck();                   // /stability/ack
-Topic<msg::DiagnosticArray> diagnostics();                 // /diagnostics
-Topic<msg::Truth> truth();                                 // /truth/state
-Topic<msg::Clock> clock();                                 // /clock
+Topic<msg::CargoState> cargoState(int hold);                   // /cargo/<k>/state
+Topic<msg::CargoForecast> cargoForecast();                     // /cargo/forecast
+Topic<msg::StabilityWarning> stabilityWarning();               // /stability/warning
+Topic<msg::StabilityAck> stabilityAck();                       // /stability/ack
+Topic<msg::DiagnosticArray> diagnostics();                     // /diagnostics
+Topic<msg::Truth> truth();                                     // /truth/state
+Topic<msg::Clock> clock();                                     // /clock
 }  // namespace topics
 
 // Throws std::invalid_argument unless name is "/" followed by segments of [A-Za-z0-9_]
@@ -171,7 +172,7 @@ class Transport {
 
 // Declares (in a backend's class body) the overrides that forward to the backend's member
 // templates advertiseT<M>(topic, qos), publishT<M>(topic, qos, m), subscribeT<M>(topic, qos, cb).
-#define HOLDWATCH_TRANSPORT_DECLARE_OVERRIDE(T)                                   \
+#define HOLDWATCH_TRANSPORT_DECLARE_OVERRIDE(T)                                    \
   void doAdvertise(const std::string& topic, Qos qos, const msg::T* tag) override; \
   void doPublish(const std::string& topic, Qos qos, const msg::T& m) override;     \
   void doSubscribe(const std::string& topic, Qos qos, Callback<msg::T> cb) override;
@@ -179,15 +180,15 @@ class Transport {
   HOLDWATCH_TOPIC_MESSAGES(HOLDWATCH_TRANSPORT_DECLARE_OVERRIDE)
 
 // Defines them (in the backend's .cpp, where the templates are visible).
-#define HOLDWATCH_TRANSPORT_DEFINE_OVERRIDE_FOR(Class, T)                               \
-  void Class::doAdvertise(const std::string& topic, Qos qos, const msg::T*) {          \
-    advertiseT<msg::T>(topic, qos);                                                    \
-  }                                                                                    \
-  void Class::doPublish(const std::string& topic, Qos qos, const msg::T& m) {          \
-    publishT<msg::T>(topic, qos, m);                                                   \
-  }                                                                                    \
-  void Class::doSubscribe(const std::string& topic, Qos qos, Callback<msg::T> cb) {    \
-    subscribeT<msg::T>(topic, qos, std::move(cb));                                     \
+#define HOLDWATCH_TRANSPORT_DEFINE_OVERRIDE_FOR(Class, T)                           \
+  void Class::doAdvertise(const std::string& topic, Qos qos, const msg::T*) {       \
+    advertiseT<msg::T>(topic, qos);                                                 \
+  }                                                                                 \
+  void Class::doPublish(const std::string& topic, Qos qos, const msg::T& m) {       \
+    publishT<msg::T>(topic, qos, m);                                                \
+  }                                                                                 \
+  void Class::doSubscribe(const std::string& topic, Qos qos, Callback<msg::T> cb) { \
+    subscribeT<msg::T>(topic, qos, std::move(cb));                                  \
   }
 
 }  // namespace holdwatch::nodes::transport

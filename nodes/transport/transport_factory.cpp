@@ -29,8 +29,7 @@ std::vector<std::string> availableTransports() {
   return names;
 }
 
-std::unique_ptr<Transport> makeTransport(const std::string& name,
-                                         const TransportOptions& options) {
+std::unique_ptr<Transport> makeTransport(const std::string& name, const TransportOptions& options) {
   if (name == "inprocess") return std::make_unique<InProcessTransport>(options.bus);
 #if HOLDWATCH_HAVE_ROS
   if (name == "ros") return std::make_unique<RosTransport>(options.ros);

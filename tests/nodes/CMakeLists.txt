@@ -1,0 +1,53 @@
+# tests/nodes mirrors nodes/: plain messages, transports (converters + real-middleware pub/sub),
+# and the consistency of msgs/. One GoogleTest binary per transport; the real-transport tests
+# start their own servers (roscore, LCM hub) on free ports on 127.0.0.1 and stop them by PID.
+
+# Helpers reusable by later integration tests: processes/servers by PID, sample messages.
+add_library(holdwatch_test_support STATIC support/process.cpp support/servers.cpp
+            support/sample_messages.cpp)
+target_include_directories(holdwatch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(holdwatch_test_support PUBLIC holdwatch_transport_inprocess)
+holdwatch_project_target(holdwatch_test_support)
+
+add_executable(holdwatch_transport_peer support/transport_peer.cpp)
+target_link_libraries(holdwatch_transport_peer PRIVATE holdwatch_transport holdwatch_test_support)
+holdwatch_project_target(holdwatch_transport_peer)
+
+add_library(holdwatch_test_pubsub STATIC support/pubsub_check.cpp)
+target_link_libraries(holdwatch_test_pubsub PUBLIC holdwatch_test_support GTest::gtest)
+target_compile_definitions(holdwatch_test_pubsub PRIVATE
+  HOLDWATCH_TRANSPORT_PEER="$<TARGET_FILE:holdwatch_transport_peer>")
+add_dependencies(holdwatch_test_pubsub holdwatch_transport_peer)
+holdwatch_project_target(holdwatch_test_pubsub)
+
+function(holdwatch_nodes_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} holdwatch_test_pubsub GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE HOLDWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  holdwatch_project_target(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS nodes)
+endfunction()
+
+holdwatch_nodes_test(test_nodes
+  SOURCES messages_test.cpp inprocess_transport_test.cpp
+  LIBS holdwatch_transport)
+if(TARGET holdwatch_transport_ros)
+  holdwatch_nodes_test(test_nodes_ros SOURCES ros_transport_test.cpp
+    LIBS holdwatch_transport_ros holdwatch_msgs_ros)
+endif()
+if(TARGET holdwatch_transport_lcm)
+  holdwatch_nodes_test(test_nodes_lcm SOURCES lcm_transport_test.cpp
+    LIBS holdwatch_transport_lcm holdwatch_msgs_lcm)
+endif()
+if(TARGET holdwatch_transport_dds)
+  holdwatch_nodes_test(test_nodes_dds SOURCES dds_transport_test.cpp
+    LIBS holdwatch_transport_dds holdwatch_msgs_dds)
+endif()
+
+# The three definition sets in msgs/ carry the same fields, types, constants and unit tags.
+set(consistency ${CMAKE_CURRENT_SOURCE_DIR}/msgs_consistency_test.py)
+add_test(NAME msgs_consistency COMMAND /usr/bin/python3 ${consistency} ${PROJECT_SOURCE_DIR}/msgs)
+add_test(NAME msgs_consistency_detects_mismatches
+         COMMAND /usr/bin/python3 ${consistency} --self-test ${PROJECT_SOURCE_DIR}/msgs)
+set_tests_properties(msgs_consistency msgs_consistency_detects_mismatches PROPERTIES LABELS nodes)

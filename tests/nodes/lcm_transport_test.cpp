@@ -1,0 +1,122 @@
+// LCM: converter round trips (struct and encoded bytes), memq in one process, and tcpq through
+// the LCM TCP hub started on a free port on 127.0.0.1 (stopped by PID) with the peer in a
+// separate process.
+#include "nodes/transport/lcm_transport.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "nodes/transport/lcm_converters.hpp"
+#include "pubsub_check.hpp"
+#include "roundtrip.hpp"
+#include "servers.hpp"
+
+namespace msg = holdwatch::nodes::msg;
+namespace tr = holdwatch::nodes::transport;
+namespace ts = holdwatch::test_support;
+using ts::sample;
+using namespace std::chrono_literals;
+
+namespace {
+struct LcmBytes {
+  template <class W>
+  W operator()(const W& w) const {
+    std::vector<std::uint8_t> buf(static_cast<std::size_t>(w.getEncodedSize()));
+    const int n = w.encode(buf.data(), 0, static_cast<int>(buf.size()));
+    EXPECT_EQ(n, static_cast<int>(buf.size()));
+    W out;
+    EXPECT_EQ(out.decode(buf.data(), 0, n), n);
+    return out;
+  }
+};
+}  // namespace
+
+TEST(LcmConverter, EveryTypeRoundTrips) {
+  ts::expectAllRoundTrips<tr::LcmConverter>(ts::Identity{});
+}
+
+TEST(LcmConverter, EveryTypeRoundTripsThroughEncodedBytes) {
+  ts::expectAllRoundTrips<tr::LcmConverter>(LcmBytes{});
+}
+
+TEST(LcmConverter, FieldsLandWhereTheirNamesSayAndLengthsAreSet) {
+  const auto f = sample<msg::CargoForecast>(2);
+  const auto w = tr::LcmConverter::toMessage(f);
+  EXPECT_EQ(w.n_times, static_cast<int>(f.times_s.size()));
+  EXPECT_EQ(w.heel_angle_p10, f.heel_angle_rad_p10);
+  EXPECT_EQ(w.heel_angle_p90, f.heel_angle_rad_p90);
+  EXPECT_EQ(w.n_thresholds, 2);
+  EXPECT_EQ(w.thresholds.at(1).time_to_crossing_p10, f.thresholds.at(1).time_to_crossing_s_p10);
+  const auto t = tr::LcmConverter::toMessage(sample<msg::Truth>(3));
+  EXPECT_EQ(t.n_holds, 3);
+  EXPECT_EQ(t.heel, sample<msg::Truth>(3).heel_rad);
+  // uint32 seconds beyond 2038 survive the int32_t wire field.
+  msg::Clock late{static_cast<msg::TimeNs>(4000000000LL) * 1000000000LL + 7};
+  EXPECT_EQ(tr::LcmConverter::fromMessage(LcmBytes{}(tr::LcmConverter::toMessage(late))), late);
+}
+
+TEST(LcmConverter, RefusesWhatLcmCannotCarry) {
+  auto f = sample<msg::CargoForecast>(1);
+  f.times_s.push_back(1.0);
+  EXPECT_THROW(tr::LcmConverter::toMessage(f), std::invalid_argument);
+  auto a = tr::LcmConverter::toMessage(sample<msg::StabilityAck>(0));
+  a.command = 0;
+  EXPECT_THROW(tr::LcmConverter::fromMessage(a), std::invalid_argument);
+}
+
+TEST(LcmTransport, MemqEveryMessageTypeCrossesIntact) {
+  tr::LcmOptions o;
+  o.url = "memq://";
+  tr::LcmTransport t(o);
+  int n = 0;
+#define HOLDWATCH_CROSS(T)                             \
+  t.subscribe<msg::T>("/x/" #T, [&](const msg::T& m) { \
+    EXPECT_EQ(m, sample<msg::T>(3));                   \
+    ++n;                                               \
+  });                                                  \
+  t.publish("/x/" #T, sample<msg::T>(3));
+  HOLDWATCH_TOPIC_MESSAGES(HOLDWATCH_CROSS)
+#undef HOLDWATCH_CROSS
+  for (int k = 0; k < 20 && n < 9; ++k) t.spinFor(50ms);
+  EXPECT_EQ(n, 9);
+  EXPECT_EQ(t.stats().delivered, 9u);
+}
+
+TEST(LcmTransport, RefusesMulticastUrls) {
+  for (const char* url : {"", "udpm://239.255.76.67:7667?ttl=0", "tcpq://192.168.1.2:7700"}) {
+    EXPECT_THROW(tr::validateLcmUrl(url), std::invalid_argument) << url;
+  }
+  EXPECT_NO_THROW(tr::validateLcmUrl("tcpq://127.0.0.1:7700"));
+  EXPECT_NO_THROW(tr::validateLcmUrl("memq://"));
+}
+
+class LcmHubPubSub : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    hub_ = std::make_unique<ts::LcmHub>();
+    tr::LcmOptions o;
+    o.url = hub_->url();
+    transport_ = std::make_unique<tr::LcmTransport>(o);
+    launch_.transport_args = {"--transport", "lcm", "--lcm-url", hub_->url()};
+    launch_.log_dir = log_dir_.path();
+  }
+  void TearDown() override {
+    transport_.reset();
+    hub_.reset();  // kill -INT <hub pid>
+  }
+  ts::TempDir log_dir_;
+  std::unique_ptr<ts::LcmHub> hub_;
+  std::unique_ptr<tr::LcmTransport> transport_;
+  ts::PeerLaunch launch_;
+};
+
+TEST_F(LcmHubPubSub, EveryMessageTypeCrossesIntact) {
+  EXPECT_TRUE(ts::allTypesCross(*transport_, launch_));
+}
+
+TEST_F(LcmHubPubSub, ThousandImuMessagesArriveInOrder) {
+  double seconds = 0;
+  EXPECT_TRUE(ts::reliableImuStream(*transport_, launch_, 1000, &seconds));
+  std::printf("lcm tcpq: 1000 IMU messages received in %.4f s\n", seconds);
+}

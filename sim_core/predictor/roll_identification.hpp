@@ -1,0 +1,95 @@
+// Online identification of the ship's roll from the IMU history, and the seeded roll futures the
+// forecast runs on.
+//
+// Design note. The roll angle, resampled to a fixed step h (default 0.25 s, well above the
+// roll band of a ship), is fitted by an autoregressive model of order p,
+//   phi_n = sum_k a_k phi_{n-k} + e_n,
+// with recursive least squares and a forgetting factor (memory of a few minutes, so the model
+// follows a changing sea or loading). Its dominant complex pole pair z = exp((-zeta w_n +/- i
+// w_n sqrt(1-zeta^2)) h) gives the natural frequency and damping; the innovation variance and the
+// other poles give the excitation spectrum S(w) = sigma_e^2 h / (pi |A(e^{i w h})|^2). A future is
+// the same recursion driven by seeded Gaussian innovations of that variance, plus the roll that a
+// change of cargo moment adds: dM h^2 / I, I the ship's total roll inertia (two-way coupling with
+// each forecast member's cargo).
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+#include <cstdint>
+
+#include "sim_core/common/random.hpp"
+
+namespace holdwatch::predictor {
+
+struct RollIdentificationDef {
+  int order = 4;                 ///< AR order p, 2..8
+  double step = 0.25;            ///< resampling step h [s]
+  double memory = 300;           ///< RLS memory (1 / (1 - lambda) steps, in seconds) [s]
+  double min_history = 60;       ///< identification is trusted after this much data [s]
+};
+
+struct RollModelEstimate {
+  bool valid = false;
+  double natural_frequency = 0;  ///< w_n [rad/s]
+  double damping_ratio = 0;      ///< zeta [-]
+  double innovation_std = 0;     ///< sigma_e [rad]
+  double roll_std = 0;           ///< standard deviation of the roll over the memory [rad]
+  double mean_roll = 0;          ///< mean (list) over the memory [rad]
+};
+
+class RollIdentifier {
+ public:
+  static constexpr int kMaxOrder = 8;
+  explicit RollIdentifier(const RollIdentificationDef& def = {});
+
+  /// Adds one IMU roll sample (any rate, stamps increasing). Samples that go backwards in time
+  /// or are non-finite are ignored and counted.
+  void add(double t, double roll);
+  RollModelEstimate estimate() const;
+  /// Excitation spectrum of the identified model at w [rad/s] [rad^2 s].
+  double spectrum(double omega) const;
+
+  const RollIdentificationDef& def() const { return def_; }
+  long rejected_samples() const { return rejected_; }
+  /// Latest resampled roll values, newest first (the forecast's initial condition).
+  std::array<double, kMaxOrder> recent() const;
+  const Eigen::VectorXd& coefficients() const { return theta_; }
+  double last_time() const { return last_t_; }
+
+ private:
+  void add_resampled(double roll);
+
+  RollIdentificationDef def_;
+  double lambda_;
+  Eigen::VectorXd theta_;   ///< a_1..a_p
+  Eigen::MatrixXd p_;       ///< RLS covariance
+  std::array<double, kMaxOrder> history_{};  ///< resampled roll, newest first
+  int history_count_ = 0;
+  double next_t_ = 0;       ///< next resampling time [s]
+  double last_t_ = -1e300, last_roll_ = 0;
+  double innovation_var_ = 0, mean_ = 0, var_ = 0;
+  long samples_ = 0, rejected_ = 0;
+  bool started_ = false;
+};
+
+/// One seeded roll future from the identified model.
+class RollFuture {
+ public:
+  RollFuture(const RollIdentifier& id, double total_roll_inertia, std::uint64_t seed);
+  /// Advances one resampling step with the cargo moment change dM [N m] (ship scale) since the
+  /// identification; returns the roll [rad]. Allocation-free.
+  double advance(double cargo_moment_change);
+  double step() const { return h_; }
+  /// Roll rate and acceleration from the last three values [rad/s, rad/s^2].
+  double rate() const { return (hist_[0] - hist_[1]) / h_; }
+  double acceleration() const { return (hist_[0] - 2 * hist_[1] + hist_[2]) / (h_ * h_); }
+
+ private:
+  std::array<double, RollIdentifier::kMaxOrder> a_{};
+  std::array<double, RollIdentifier::kMaxOrder> hist_{};
+  int order_ = 2;
+  double h_ = 0.25, sigma_ = 0, inv_inertia_ = 0, mean_ = 0;
+  Random rng_;
+};
+
+}  // namespace holdwatch::predictor

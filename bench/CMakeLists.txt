@@ -7,3 +7,8 @@ foreach(src ${BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE HOLDWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   holdwatch_project_target(${name})
 endforeach()
+
+# Plain executable (not Google Benchmark): times one scene's stepping for the LAMMPS comparison.
+add_executable(holdwatch_bench scene_timer.cpp)
+target_link_libraries(holdwatch_bench PRIVATE holdwatch_scene)
+holdwatch_project_target(holdwatch_bench)

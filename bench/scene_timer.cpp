@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -184,6 +185,7 @@ int run(const Options& o) {
   const long steps = o.steps >= 0 ? o.steps : std::lround(def.time.duration / dt);
   const long rebuilds0 = model.neighbour_rebuilds();
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   if (init.empty()) {
     model.advance(steps);
   } else {
@@ -194,13 +196,17 @@ int run(const Options& o) {
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Process CPU time of the same interval: on a shared machine wall / cpu shows how much of the
+  // interval this process was not running.
+  const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   const auto obs = model.observe();
   const double n = static_cast<double>(model.particles().size());
-  std::printf("model=%s N=%zu dt=%g steps=%ld wall_s=%.4f setup_s=%.3f particle_steps_per_s=%.4g\n",
+  std::printf("model=%s N=%zu dt=%g steps=%ld wall_s=%.4f cpu_s=%.4f setup_s=%.3f "
+              "particle_steps_per_s=%.4g per_cpu_s=%.4g\n",
               def.contact.model == holdwatch::dem::ContactModelKind::kLinear ? "linear"
                                                                              : "rolling_resistance_linear",
-              model.particles().size(), dt, steps, wall, setup_s,
-              n * static_cast<double>(steps) / wall);
+              model.particles().size(), dt, steps, wall, cpu, setup_s,
+              n * static_cast<double>(steps) / wall, n * static_cast<double>(steps) / cpu);
   std::printf("contacts=%d list_entries_per_disk=%.2f rebuild_every=%.1f steps ke=%.4g J finite=%d\n",
               obs.contact_count, static_cast<double>(model.pair_entries()) / n,
               static_cast<double>(steps) / static_cast<double>(std::max(1L, model.neighbour_rebuilds() - rebuilds0)),

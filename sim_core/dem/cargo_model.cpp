@@ -213,10 +213,21 @@ bool CargoModel::needs_rebuild() const {
   if (force_rebuild_) return true;
   const std::size_t n = p_.size();
   const double limit2 = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dy = p_.y[i] - y_ref_[i];
-    const double dz = p_.z[i] - z_ref_[i];
-    if (dy * dy + dz * dz > limit2) return true;
+  const double* __restrict y = p_.y.data();
+  const double* __restrict z = p_.z.data();
+  const double* __restrict y0 = y_ref_.data();
+  const double* __restrict z0 = z_ref_.data();
+  // Blocks without an early exit vectorise; the answer is the same as a test per disk.
+  constexpr std::size_t kBlock = 256;
+  for (std::size_t b = 0; b < n; b += kBlock) {
+    const std::size_t e = std::min(n, b + kBlock);
+    int moved = 0;
+    for (std::size_t i = b; i < e; ++i) {
+      const double dy = y[i] - y0[i];
+      const double dz = z[i] - z0[i];
+      moved |= static_cast<int>(dy * dy + dz * dz > limit2);
+    }
+    if (moved) return true;
   }
   return false;
 }
@@ -343,25 +354,54 @@ void CargoModel::stage_kinematics() {
 void CargoModel::stage_drift() {
   const std::size_t n = p_.size();
   const double h = 0.5 * dt_;
+  const double dt = dt_;
+  double* __restrict y = p_.y.data();
+  double* __restrict z = p_.z.data();
+  double* __restrict vy = p_.vy.data();
+  double* __restrict vz = p_.vz.data();
+  double* __restrict spin = p_.spin.data();
+  const double* __restrict fy = p_.fy.data();
+  const double* __restrict fz = p_.fz.data();
+  const double* __restrict tq = p_.torque.data();
+  const double* __restrict inv_m = p_.inv_mass.data();
+  const double* __restrict inv_i = p_.inv_inertia.data();
   for (std::size_t i = 0; i < n; ++i) {
-    p_.vy[i] += h * p_.fy[i] * p_.inv_mass[i];
-    p_.vz[i] += h * p_.fz[i] * p_.inv_mass[i];
-    p_.spin[i] += h * p_.torque[i] * p_.inv_inertia[i];
-    p_.y[i] += dt_ * p_.vy[i];
-    p_.z[i] += dt_ * p_.vz[i];
+    const double vyi = vy[i] + h * fy[i] * inv_m[i];
+    const double vzi = vz[i] + h * fz[i] * inv_m[i];
+    vy[i] = vyi;
+    vz[i] = vzi;
+    spin[i] += h * tq[i] * inv_i[i];
+    y[i] += dt * vyi;
+    z[i] += dt * vzi;
   }
 }
 
 void CargoModel::stage_body_forces() {
   const HoldFrameField field = hold_frame_field(kinematics_, scene_.gravity);
   const std::size_t n = p_.size();
+  const double* __restrict y = p_.y.data();
+  const double* __restrict z = p_.z.data();
+  const double* __restrict vy = p_.vy.data();
+  const double* __restrict vz = p_.vz.data();
+  const double* __restrict mass = p_.mass.data();
+  const double* __restrict inv_i = p_.inv_inertia.data();
+  double* __restrict fy = p_.fy.data();
+  double* __restrict fz = p_.fz.data();
+  double* __restrict tq = p_.torque.data();
   for (std::size_t i = 0; i < n; ++i) {
-    const double m = p_.mass[i];
-    const Vec2 a = hold_frame_acceleration(field, {p_.y[i], p_.z[i]}, {p_.vy[i], p_.vz[i]});
-    p_.fy[i] = m * a.y;
-    p_.fz[i] = m * a.z;
-    // The spin relative to the hold feels the hull's angular acceleration: -I alpha.
-    p_.torque[i] = -field.acceleration / p_.inv_inertia[i];
+    const double m = mass[i];
+    const Vec2 a = hold_frame_acceleration(field, {y[i], z[i]}, {vy[i], vz[i]});
+    fy[i] = m * a.y;
+    fz[i] = m * a.z;
+  }
+  // The spin relative to the hold feels the hull's angular acceleration: -I alpha. Without one
+  // (sway, heave, a steady roll rate) that is a zero of the sign of -alpha for every disk
+  // (inverse inertia > 0), stored without the division.
+  const double minus_alpha = -field.acceleration;
+  if (minus_alpha == 0) {
+    std::fill(tq, tq + n, minus_alpha);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) tq[i] = minus_alpha / inv_i[i];
   }
   if (with_stress_) {
     std::fill(p_.stress_yy.begin(), p_.stress_yy.end(), 0.0);
@@ -381,6 +421,11 @@ void CargoModel::stage_pair_contacts() {
   const double dt = dt_;
   const double inv_kappa = inv_kappa_;
   const std::size_t n = p_.size();
+  if (n == 0) {
+    active_contacts_ = 0;
+    max_overlap_ = 0;
+    return;
+  }
   double* __restrict fy = p_.fy.data();
   double* __restrict fz = p_.fz.data();
   double* __restrict tq = p_.torque.data();
@@ -393,40 +438,86 @@ void CargoModel::stage_pair_contacts() {
   const double* __restrict mass = p_.mass.data();
   const double* __restrict mu = p_.friction.data();
   const double* __restrict mur = p_.rolling_friction.data();
+  const int* __restrict start = pair_start_.data();
+  const int* __restrict pj = pair_j_.data();
+  ContactHistory* __restrict hist = pair_hist_.data();
+
+  // Pair constants of two disks with the radius and mass of disk 0 (every pair of a monodisperse
+  // bed), computed once here with exactly the operations of the general case below, so that a
+  // pair taking this path gets bit-for-bit the same values while skipping 2 sqrt and 3 divisions.
+  const double r0 = rad[0], m0 = mass[0];
+  const double rsum0 = r0 + r0;
+  const double kn0 = E_t * (std::min(r0, r0) / rsum0);
+  const double ks0 = kn0 * inv_kappa;
+  const double mc0 = m0 * m0 / (m0 + m0);
+  const double cn0 = beta_n2 * std::sqrt(mc0 * kn0);
+  const double cs0 = beta_s2 * std::sqrt(mc0 * ks0);
+  const double rr0 = r0 * r0 / rsum0;
+  const double kr0 = ks0 * rr0 * rr0;
+  const double two_rmin0 = 2.0 * std::min(r0, r0);
+  // max_overlap needs overlap / (2 r_min) only when it may exceed the running maximum: the
+  // product test below is conservative by 1e-12 (far above rounding), so the result is exact.
+  constexpr double kBelowOne = 1.0 - 1e-12;
+
   int active = 0;
   double max_overlap = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double yi = py[i], zi = pz[i], ri = rad[i];
     const double vyi = vy[i], vzi = vz[i], wi = sp[i], mi = mass[i];
+    const double mui = mu[i];
+    const double muri = kRolling ? mur[i] : 0.0;
+    const bool i_like0 = ri == r0 && mi == m0;
     double fyi = 0, fzi = 0, ti = 0;
-    const int end = pair_start_[i + 1];
-    for (int k = pair_start_[i]; k < end; ++k) {
-      const int j = pair_j_[k];
-      ContactHistory& h = pair_hist_[k];
+    const int end = start[i + 1];
+    for (int k = start[i]; k < end; ++k) {
+      const int j = pj[k];
+      ContactHistory& h = hist[k];
+      const double rj = rad[j];
       const double dy = py[j] - yi, dz = pz[j] - zi;
-      const double rsum = ri + rad[j];
+      const double rsum = ri + rj;
       const double d2 = dy * dy + dz * dz;
       if (d2 >= rsum * rsum) {
         if (h.touching) h = ContactHistory{};
         continue;
+      }
+      const double mj = mass[j];
+      double kn, ks, cn, cs, rr = 0, kr = 0, two_rmin;
+      if (i_like0 && rj == r0 && mj == m0) {
+        kn = kn0;
+        ks = ks0;
+        cn = cn0;
+        cs = cs0;
+        if constexpr (kRolling) {
+          rr = rr0;
+          kr = kr0;
+        }
+        two_rmin = two_rmin0;
+      } else {
+        const double rbar_over_l = std::min(ri, rj) / rsum;
+        kn = E_t * rbar_over_l;
+        ks = kn * inv_kappa;
+        const double mc = mi * mj / (mi + mj);
+        cn = beta_n2 * std::sqrt(mc * kn);
+        cs = beta_s2 * std::sqrt(mc * ks);
+        if constexpr (kRolling) {
+          rr = ri * rj / rsum;
+          kr = ks * rr * rr;
+        }
+        two_rmin = 2.0 * std::min(ri, rj);
       }
       const double d = std::sqrt(d2);
       const double inv_d = 1.0 / d;
       const double ny = dy * inv_d, nz = dz * inv_d;  // unit normal from i to j
       const double ty = -nz, tz = ny;                 // unit tangent
       const double overlap = rsum - d;
-      const double li = ri - 0.5 * overlap, lj = rad[j] - 0.5 * overlap;
+      const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
       // Velocity of i relative to j at the contact point.
-      const double rot = wi * li + sp[j] * lj;
+      const double wj = sp[j];
+      const double rot = wi * li + wj * lj;
       const double wy = vyi - vy[j] + rot * ty;
       const double wz = vzi - vz[j] + rot * tz;
       const double vn = wy * ny + wz * nz;  // > 0 while the overlap grows
       const double vt = wy * ty + wz * tz;
-      const double rbar_over_l = std::min(ri, rad[j]) / rsum;
-      const double kn = E_t * rbar_over_l;
-      const double ks = kn * inv_kappa;
-      const double mj = mass[j];
-      const double mc = mi * mj / (mi + mj);
       // A contact that has just become active uses only the part of the increment after touch.
       double frac = 1.0;
       if (!h.touching) {
@@ -435,18 +526,18 @@ void CargoModel::stage_pair_contacts() {
         h.touching = 1;
       }
       const double fn_el = kn * overlap;
-      double fn = fn_el + beta_n2 * std::sqrt(mc * kn) * vn;
-      if (no_tension && fn < 0) fn = 0;
+      double fn = fn_el + cn * vn;
+      if (no_tension) fn = fn < 0 ? 0.0 : fn;
       double fs = h.shear_force - ks * vt * dt * frac;
-      const double fs_max = std::min(mu[i], mu[j]) * fn_el;
-      bool sliding = false;
-      if (std::abs(fs) > fs_max) {
-        fs = std::copysign(fs_max, fs);
-        sliding = true;
-      }
+      const double fs_max = std::min(mui, mu[j]) * fn_el;
+      // Branch-free Coulomb limit: with fs_max >= 0, clamping to [-fs_max, fs_max] gives
+      // copysign(fs_max, fs) exactly when |fs| > fs_max and leaves fs (also -0.0, NaN) otherwise.
+      const bool sliding = std::abs(fs) > fs_max;
+      fs = std::min(std::max(fs, -fs_max), fs_max);
       h.shear_force = fs;
-      double ft = fs;
-      if (!(sliding && no_shear_dashpot_sliding)) ft -= beta_s2 * std::sqrt(mc * ks) * vt;
+      // While sliding fs != 0, so fs - (cs vt * 0) == fs: the dashpot is skipped exactly.
+      const double keep = (sliding && no_shear_dashpot_sliding) ? 0.0 : 1.0;
+      const double ft = fs - cs * vt * keep;
       // Force on i: -fn n + ft t; on j the opposite.
       const double Fy = -fn * ny + ft * ty;
       const double Fz = -fn * nz + ft * tz;
@@ -457,11 +548,9 @@ void CargoModel::stage_pair_contacts() {
       ti += li * ft;
       tq[j] += lj * ft;
       if constexpr (kRolling) {
-        const double rr = ri * rad[j] / rsum;
-        const double kr = ks * rr * rr;
-        double mr = h.rolling_moment - kr * (wi - sp[j]) * dt * frac;
-        const double mr_max = std::min(mur[i], mur[j]) * rr * fn_el;
-        if (std::abs(mr) > mr_max) mr = std::copysign(mr_max, mr);
+        double mr = h.rolling_moment - kr * (wi - wj) * dt * frac;
+        const double mr_max = std::min(muri, mur[j]) * rr * fn_el;
+        mr = std::min(std::max(mr, -mr_max), mr_max);  // = copysign(mr_max, mr) past the limit
         h.rolling_moment = mr;
         ti += mr;
         tq[j] -= mr;
@@ -478,8 +567,10 @@ void CargoModel::stage_pair_contacts() {
         p_.stress_zz[j] -= Fz * lj * nz;
       }
       ++active;
-      const double rel = overlap / (2.0 * std::min(ri, rad[j]));
-      if (rel > max_overlap) max_overlap = rel;
+      if (overlap > max_overlap * two_rmin * kBelowOne) {
+        const double rel = overlap / two_rmin;
+        if (rel > max_overlap) max_overlap = rel;
+      }
     }
     fy[i] += fyi;
     fz[i] += fzi;
@@ -589,10 +680,18 @@ void CargoModel::stage_wall_contacts() {
 void CargoModel::stage_kick() {
   const std::size_t n = p_.size();
   const double h = 0.5 * dt_;
+  double* __restrict vy = p_.vy.data();
+  double* __restrict vz = p_.vz.data();
+  double* __restrict spin = p_.spin.data();
+  const double* __restrict fy = p_.fy.data();
+  const double* __restrict fz = p_.fz.data();
+  const double* __restrict tq = p_.torque.data();
+  const double* __restrict inv_m = p_.inv_mass.data();
+  const double* __restrict inv_i = p_.inv_inertia.data();
   for (std::size_t i = 0; i < n; ++i) {
-    p_.vy[i] += h * p_.fy[i] * p_.inv_mass[i];
-    p_.vz[i] += h * p_.fz[i] * p_.inv_mass[i];
-    p_.spin[i] += h * p_.torque[i] * p_.inv_inertia[i];
+    vy[i] += h * fy[i] * inv_m[i];
+    vz[i] += h * fz[i] * inv_m[i];
+    spin[i] += h * tq[i] * inv_i[i];
   }
 }
 

@@ -748,11 +748,11 @@ void CargoModel::attach_process(std::unique_ptr<ParticleProcess> process, int in
     with_stress_ = true;
     for (auto* v : {&p_.stress_yy, &p_.stress_yz, &p_.stress_zy, &p_.stress_zz}) v->assign(p_.size(), 0.0);
   }
-  process_ = std::move(process);
+  process_ = ProcessHandle(std::move(process));
   process_interval_ = interval_steps;
   steps_since_process_ = 0;
   Stage& stage = stages_[static_cast<int>(StageId::kProcess)];
-  stage.enabled = process_ != nullptr;
+  stage.enabled = static_cast<bool>(process_);
   if (process_) stage.name = process_->name();
 }
 

@@ -89,6 +89,27 @@ class ParticleProcess {
   virtual std::unique_ptr<ParticleProcess> clone() const = 0;
 };
 
+/// Owning pointer to a process that deep-copies with its model (copies of a model are the
+/// forecast's ensemble members and must not share liquefaction state).
+class ProcessHandle {
+ public:
+  ProcessHandle() = default;
+  explicit ProcessHandle(std::unique_ptr<ParticleProcess> p) : p_(std::move(p)) {}
+  ProcessHandle(const ProcessHandle& o) : p_(o.p_ ? o.p_->clone() : nullptr) {}
+  ProcessHandle& operator=(const ProcessHandle& o) {
+    if (this != &o) p_ = o.p_ ? o.p_->clone() : nullptr;
+    return *this;
+  }
+  ProcessHandle(ProcessHandle&&) noexcept = default;
+  ProcessHandle& operator=(ProcessHandle&&) noexcept = default;
+  ParticleProcess* get() const { return p_.get(); }
+  ParticleProcess* operator->() const { return p_.get(); }
+  explicit operator bool() const { return p_ != nullptr; }
+
+ private:
+  std::unique_ptr<ParticleProcess> p_;
+};
+
 enum class StageId : int {
   kKinematics = 0,   ///< hold motion at the new time
   kDrift,            ///< half kick + drift (velocity Verlet)
@@ -231,7 +252,7 @@ class CargoModel {
 
   std::array<Stage, static_cast<int>(StageId::kCount)> stages_;
 
-  std::unique_ptr<ParticleProcess> process_;
+  ProcessHandle process_;
   int process_interval_ = 0;
   int steps_since_process_ = 0;
 };

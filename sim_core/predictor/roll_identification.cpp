@@ -108,20 +108,27 @@ std::array<double, RollIdentifier::kMaxOrder> RollIdentifier::recent() const { r
 
 RollFuture::RollFuture(const RollIdentifier& id, double total_roll_inertia, std::uint64_t seed)
     : rng_(seed) {
+  const RollModelEstimate e = id.estimate();
   order_ = id.def().order;
   h_ = id.def().step;
   for (int k = 0; k < order_; ++k) a_[k] = id.coefficients()[k];
   hist_ = id.recent();
-  const RollModelEstimate e = id.estimate();
   sigma_ = e.innovation_std;
-  inv_inertia_ = total_roll_inertia > 0 ? 1.0 / total_roll_inertia : 0.0;
+  // Input gain of a moment: scaled so that a steady moment lists the ship by exactly
+  // dM / (I w_n^2) = dM / (Delta g GM), the static answer, whatever the fitted order; without a
+  // trusted estimate, the free-inertia response h^2 / I.
+  double sum_a = 0;
+  for (int k = 0; k < order_; ++k) sum_a += a_[k];
+  const double inv_i = total_roll_inertia > 0 ? 1.0 / total_roll_inertia : 0.0;
+  input_gain_ = e.valid ? (1.0 - sum_a) * inv_i / (e.natural_frequency * e.natural_frequency)
+                        : h_ * h_ * inv_i;
   // The recursion runs on deviations from the mean list; carry the mean separately.
   mean_ = e.mean_roll;
   for (int k = 0; k < RollIdentifier::kMaxOrder; ++k) hist_[k] -= mean_;
 }
 
 double RollFuture::advance(double cargo_moment_change) {
-  double next = sigma_ * rng_.normal() + cargo_moment_change * h_ * h_ * inv_inertia_;
+  double next = sigma_ * rng_.normal() + cargo_moment_change * input_gain_;
   for (int k = 0; k < order_; ++k) next += a_[k] * hist_[k];
   for (int k = RollIdentifier::kMaxOrder - 1; k > 0; --k) hist_[k] = hist_[k - 1];
   hist_[0] = next;

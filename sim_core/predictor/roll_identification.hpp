@@ -88,7 +88,7 @@ class RollFuture {
   std::array<double, RollIdentifier::kMaxOrder> a_{};
   std::array<double, RollIdentifier::kMaxOrder> hist_{};
   int order_ = 2;
-  double h_ = 0.25, sigma_ = 0, inv_inertia_ = 0, mean_ = 0;
+  double h_ = 0.25, sigma_ = 0, input_gain_ = 0, mean_ = 0;
   Random rng_;
 };
 

@@ -44,6 +44,7 @@ int AlertManager::add_rule(const AlertRule& r) {
   rule_state_.push_back({});
   Alert a;
   a.id = r.id;
+  a.code = r.code;
   a.instance = r.instance;
   a.priority = r.priority;
   a.title = r.title;
@@ -168,6 +169,13 @@ CommandResult AlertManager::command(const std::string& id, int instance, AckComm
     }
   }
   return {false, "no alert " + id + " instance " + std::to_string(instance)};
+}
+
+CommandResult AlertManager::command(int code, int instance, AckCommand cmd, double t) {
+  for (const Alert& a : alerts_) {
+    if (a.code == code && a.instance == instance) return command(a.id, instance, cmd, t);
+  }
+  return {false, "no alert " + std::to_string(code) + " instance " + std::to_string(instance)};
 }
 
 const Alert* AlertManager::find(const std::string& id, int instance) const {

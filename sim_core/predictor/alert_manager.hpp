@@ -38,6 +38,7 @@ const char* to_string(AlertState s);
 
 struct AlertRule {
   std::string id;           ///< stable alert id, e.g. "cargo_liquefied"
+  int code = 0;             ///< numeric BAM alert identifier (ALF/ALC field, messages' alert_id)
   int instance = 0;         ///< hold number (1..), 0 for the ship
   std::string title;        ///< short text for the bridge display
   std::string quantity;     ///< what is watched, e.g. "liquefied fraction of hold 2"
@@ -55,6 +56,7 @@ struct AlertRule {
 /// The alert of a rule as the bridge sees it.
 struct Alert {
   std::string id;
+  int code = 0;               ///< numeric BAM alert identifier
   int instance = 0;
   AlertPriority priority = AlertPriority::kWarning;
   AlertState state = AlertState::kNormal;
@@ -94,6 +96,8 @@ class AlertManager {
 
   /// A bridge command for alert (id, instance).
   CommandResult command(const std::string& id, int instance, AckCommand cmd, double t);
+  /// The same by numeric alert identifier (ACN sentences, /stability/ack messages).
+  CommandResult command(int code, int instance, AckCommand cmd, double t);
 
   const std::vector<Alert>& alerts() const { return alerts_; }
   const Alert* find(const std::string& id, int instance) const;

@@ -91,6 +91,7 @@ int run_command(const Args& args) {
     std::vector<std::string> snapshot_files;
     CargoRunOptions options;
     options.progress = !p.quiet && isatty(STDERR_FILENO);
+    options.liquefaction = s.liquefaction;
     if (snapshots) {
       options.on_snapshot = [&](const dem::CargoModel& m, int index) {
         char name[64];
@@ -105,14 +106,20 @@ int run_command(const Args& args) {
     const std::string csv = (fs::path(p.out) / "timeseries.csv").string();
     write_time_series_csv(csv, r.rows);
     if (s.outputs.plot) {
-      plot_csv_panels(csv, (fs::path(p.out) / "plot.png").string(), s.name,
-                      {{"hold motion", "m / rad", {"sway_m", "heave_m", "roll_rad"}},
-                       {"cargo centre of gravity (hold frame)", "m", {"cog_y_m", "cog_z_m"}},
-                       {"force of the cargo on the walls", "N", {"wall_force_y_n", "wall_force_z_n"}},
-                       {"moment of the cargo about the roll axis", "N m", {"wall_moment_nm"}},
-                       {"kinetic energy", "J", {"kinetic_energy_j"}}});
+      std::vector<PlotPanel> panels{
+          {"hold motion", "m / rad", {"sway_m", "heave_m", "roll_rad"}},
+          {"cargo centre of gravity (hold frame)", "m", {"cog_y_m", "cog_z_m"}},
+          {"force of the cargo on the walls", "N", {"wall_force_y_n", "wall_force_z_n"}},
+          {"moment of the cargo about the roll axis", "N m", {"wall_moment_nm"}},
+          {"kinetic energy", "J", {"kinetic_energy_j"}}};
+      if (s.liquefaction) {
+        panels.push_back({"liquefaction", "-", {"liquefied_fraction", "mean_saturation", "tracked_saturation"}});
+        panels.push_back({"pore water pressure", "Pa", {"mean_pore_pressure_pa", "mean_excess_pore_pressure_pa"}});
+      }
+      plot_csv_panels(csv, (fs::path(p.out) / "plot.png").string(), s.name, panels);
+      const char* colour = s.liquefaction ? "saturation" : "friction";
       for (const std::string& f : snapshot_files) {
-        plot_snapshot(f, f.substr(0, f.size() - 4) + ".png", fs::path(f).stem().string(), "friction",
+        plot_snapshot(f, f.substr(0, f.size() - 4) + ".png", fs::path(f).stem().string(), colour,
                       flat_polygon(*s.cargo));
       }
     }
@@ -125,6 +132,21 @@ int run_command(const Args& args) {
                   r.wall_seconds, r.setup_seconds, psps,
                   r.wall_seconds > 0 ? r.rows.back().cargo.time / r.wall_seconds : 0.0,
                   csv.c_str());
+    }
+    if (!p.quiet && s.liquefaction && !r.rows.empty() && r.rows.back().liquefaction) {
+      // Times of the first liquefied particle, the tracked particle and 50 / 100 % liquefied.
+      double first = -1, tracked = -1, half = -1, full = -1;
+      for (const TimeSeriesRow& row : r.rows) {
+        const liquefaction::LiquefactionSummary& l = *row.liquefaction;
+        if (first < 0 && l.liquefied_count > 0) first = row.cargo.time;
+        if (tracked < 0 && l.tracked_saturation >= s.liquefaction->ubcsand.s_sat) tracked = row.cargo.time;
+        if (half < 0 && l.liquefied_fraction >= 0.5) half = row.cargo.time;
+        if (full < 0 && l.liquefied_fraction >= 1.0) full = row.cargo.time;
+      }
+      std::printf("liquefaction: first particle %.2f s, tracked particle %.2f s, 50 %% %.2f s, 100 %% %.2f s "
+                  "(-1 = not reached); final liquefied fraction %.4f, mean saturation %.4f\n",
+                  first, tracked, half, full, r.rows.back().liquefaction->liquefied_fraction,
+                  r.rows.back().liquefaction->mean_saturation);
     }
     if (!r.failure.empty()) {
       std::cerr << "holdwatch run: " << p.scene << ": " << r.failure << "\n";

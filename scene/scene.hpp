@@ -9,8 +9,11 @@
 #include <vector>
 
 #include "sim_core/dem/cargo_scene.hpp"
+#include "sim_core/liquefaction/cargo_liquefaction.hpp"
 
 namespace holdwatch::scene {
+
+class YamlReader;
 
 struct OutputsDef {
   bool plot = true;       ///< write plot.png next to the CSV
@@ -22,9 +25,17 @@ struct Scene {
   std::string name;
   std::string description;
   std::optional<dem::CargoSceneDef> cargo;  ///< the cargo DEM component
+  /// The liquefaction model of the cargo (top-level `liquefaction:`); absent = dry cargo.
+  std::optional<liquefaction::CargoLiquefactionDef> liquefaction;
   OutputsDef outputs;
   std::set<std::string> keys_read;  ///< every key path the loader looked at
 };
+
+/// Reads the top-level `liquefaction:` component of a scene (scene/liquefaction_schema.cpp):
+/// empty when the file does not name it; refused (SceneError) without a cargo component, with an
+/// initial saturation above S_sat, or with any out-of-range value.
+std::optional<liquefaction::CargoLiquefactionDef> read_liquefaction(
+    YamlReader& root, const std::optional<dem::CargoSceneDef>& cargo);
 
 /// One "--set a.b.c=value" override.
 struct Override {

@@ -155,6 +155,10 @@ class CargoModel {
     force_rebuild_ = true;
     return p_;
   }
+  /// Access for a ParticleProcess that changes per-particle properties which do not affect the
+  /// neighbour lists (friction, rolling friction, inverse inertia): no list rebuild is forced.
+  /// A process that changes radii writes them here and then calls radii_changed().
+  ParticleArrays& process_particles() { return p_; }
   double total_mass() const { return total_mass_; }
   long neighbour_rebuilds() const { return rebuilds_; }
   /// Number of list entries (pairs within cutoff) and active pair contacts.

@@ -1,0 +1,305 @@
+#include "sim_core/liquefaction/cargo_liquefaction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "sim_core/common/constants.hpp"
+#include "sim_core/liquefaction/friction_laws.hpp"
+
+namespace holdwatch::liquefaction {
+namespace {
+
+// The neighbour grid of the DEM keeps 10 % headroom over radius_max (cargo_model.cpp,
+// build_cells); a dilating particle stops growing just below it.
+constexpr double kRadiusHeadroom = 1.1 * (1.0 - 1e-9);
+
+// ubcsand.cpp's tolerance for "on the peak envelope"; the skip test must match update().
+constexpr double kPeakRoundingTolerance = 1e-12;
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+
+}  // namespace
+
+void validate(const CargoLiquefactionDef& d) {
+  validate(d.ubcsand);
+  validate(d.soil_water);
+  require(d.soil_water.s_sat == d.ubcsand.s_sat,
+          "liquefaction: the soil-water curve and the point model need the same S_sat");
+  require(std::isfinite(d.specific_gravity) && d.specific_gravity > 0,
+          "liquefaction.specific_gravity must be finite and > 0");
+  require(std::isfinite(d.initial_porosity) && d.initial_porosity > 0 && d.initial_porosity < 1,
+          "liquefaction.initial_porosity must be in (0, 1)");
+  if (d.initial_saturation) {
+    require(std::isfinite(*d.initial_saturation) && *d.initial_saturation >= 0 &&
+                *d.initial_saturation <= d.ubcsand.s_sat,
+            "liquefaction.initial_saturation must be in [0, S_sat]");
+  }
+  require(d.update_interval_steps >= 1, "liquefaction.update_interval_steps must be >= 1");
+  require(std::isfinite(d.stress_filter_time) && d.stress_filter_time >= 0,
+          "liquefaction.stress_filter_time must be finite and >= 0 [s]");
+  require(std::isfinite(d.radius_tolerance) && d.radius_tolerance > 0 && d.radius_tolerance < 0.1,
+          "liquefaction.radius_tolerance must be in (0, 0.1)");
+}
+
+double initial_saturation(const CargoLiquefactionDef& def, double moisture_content) {
+  if (def.initial_saturation) return *def.initial_saturation;
+  return saturation_from_moisture(moisture_content, def.specific_gravity,
+                                  void_ratio_from_porosity(def.initial_porosity));
+}
+
+CargoLiquefaction::CargoLiquefaction(const CargoLiquefactionDef& def, const dem::CargoModel& model)
+    : def_(def) {
+  validate(def_);
+  const dem::ParticleArrays& p = model.particles();
+  const std::size_t n = p.size();
+  thickness_ = model.scene().thickness;
+  total_mass_ = model.total_mass();
+  radius_cap_ = kRadiusHeadroom * model.scene().particles.radius_max;
+  sin_peak_ = std::sin(def_.ubcsand.phi_peak);
+  cohesion_shift_ = def_.ubcsand.cohesion * std::cos(def_.ubcsand.phi_peak) / sin_peak_;
+
+  for (auto* v : {&sigma_yy_, &sigma_zz_, &sigma_yz_, &dev_a_, &dev_b_, &mean_effective_,
+                  &stress_ratio_, &sin_phi_mob_, &plastic_shear_, &plastic_volumetric_, &dilative_,
+                  &excess_pore_pressure_, &loading_dilation_, &recoverable_dilation_,
+                  &reversal_ratio_}) {
+    v->assign(n, 0.0);
+  }
+  reversal_count_.assign(n, 0);
+  loading_direction_.assign(n, 0);
+  liquefied_.assign(n, 0);
+  liquefied_at_.assign(n, -1.0);
+  radius0_.assign(p.radius.begin(), p.radius.end());
+  radius_target_ = radius0_;
+  mass_.assign(p.mass.begin(), p.mass.end());
+  const double e0 = void_ratio_from_porosity(def_.initial_porosity);
+  void_ratio0_.assign(n, e0);
+  void_ratio_.assign(n, e0);
+  saturation_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = initial_saturation(def_, p.moisture[i]);
+    if (!(s <= def_.ubcsand.s_sat)) {
+      throw std::invalid_argument(
+          "liquefaction: particle " + std::to_string(i) + " with moisture content " +
+          std::to_string(p.moisture[i]) + " would start at saturation " + std::to_string(s) +
+          " > S_sat: the water does not fit in the pores at porosity " +
+          std::to_string(def_.initial_porosity) + " and specific gravity " +
+          std::to_string(def_.specific_gravity));
+    }
+    saturation_[i] = s;
+    if (s >= def_.ubcsand.s_sat) {
+      liquefied_[i] = 1;
+      liquefied_at_[i] = model.time();
+    }
+  }
+
+  dem::Vec2 point;
+  if (def_.tracked_point) {
+    point = *def_.tracked_point;
+  } else {
+    double my = 0, mz = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      my += p.mass[i] * p.y[i];
+      mz += p.mass[i] * p.z[i];
+    }
+    point = {my / total_mass_, mz / total_mass_};
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = std::hypot(p.y[i] - point.y, p.z[i] - point.z);
+    if (d < best) {
+      best = d;
+      tracked_ = static_cast<int>(i);
+    }
+  }
+}
+
+std::unique_ptr<dem::ParticleProcess> CargoLiquefaction::clone() const {
+  return std::make_unique<CargoLiquefaction>(*this);
+}
+
+void CargoLiquefaction::gather(std::size_t i, ParticleLiquefactionState& s) const {
+  s.sin_phi_mob = sin_phi_mob_[i];
+  s.plastic_shear_strain = plastic_shear_[i];
+  s.plastic_volumetric_strain = plastic_volumetric_[i];
+  s.dilative_strain = dilative_[i];
+  s.void_ratio = void_ratio_[i];
+  s.saturation = saturation_[i];
+  s.excess_pore_pressure = excess_pore_pressure_[i];
+  s.loading_dilation = loading_dilation_[i];
+  s.recoverable_dilation = recoverable_dilation_[i];
+  s.reversal_stress_ratio = reversal_ratio_[i];
+  s.reversal_count = reversal_count_[i];
+  s.loading_direction = loading_direction_[i];
+}
+
+void CargoLiquefaction::scatter(std::size_t i, const ParticleLiquefactionState& s) {
+  sin_phi_mob_[i] = s.sin_phi_mob;
+  plastic_shear_[i] = s.plastic_shear_strain;
+  plastic_volumetric_[i] = s.plastic_volumetric_strain;
+  dilative_[i] = s.dilative_strain;
+  void_ratio_[i] = s.void_ratio;
+  saturation_[i] = s.saturation;
+  excess_pore_pressure_[i] = s.excess_pore_pressure;
+  loading_dilation_[i] = s.loading_dilation;
+  recoverable_dilation_[i] = s.recoverable_dilation;
+  reversal_ratio_[i] = s.reversal_stress_ratio;
+  reversal_count_[i] = s.reversal_count;
+  loading_direction_[i] = s.loading_direction;
+}
+
+void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
+  dem::ParticleArrays& p = model.process_particles();
+  const std::size_t n = saturation_.size();
+  const UbcsandParams& up = def_.ubcsand;
+  const double s_sat = up.s_sat;
+  const double tol = up.reversal_tolerance;
+  const double peak_test = sin_peak_ * (1.0 - kPeakRoundingTolerance);
+  const double weight =
+      (!started_ || def_.stress_filter_time <= 0) ? 1.0 : -std::expm1(-elapsed / def_.stress_filter_time);
+  const double area_factor = kPi * thickness_;
+  const double now = model.time();
+  double worst_radius_error = 0;
+  if (friction_stale_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      p.friction[i] = friction_from_saturation(saturation_[i]);
+      p.rolling_friction[i] = rolling_friction_from_saturation(saturation_[i]);
+    }
+    friction_stale_ = false;
+  }
+
+  for (std::size_t i = 0; i < n; ++i) {
+    // 1-2. Particle stress from the contact sums, low-pass filtered.
+    const double r = p.radius[i];
+    const double inv_v = 1.0 / (area_factor * r * r * (1.0 + void_ratio_[i]));
+    const double raw_yy = p.stress_yy[i] * inv_v;
+    const double raw_zz = p.stress_zz[i] * inv_v;
+    const double raw_yz = 0.5 * (p.stress_yz[i] + p.stress_zy[i]) * inv_v;
+    const double syy = sigma_yy_[i] += weight * (raw_yy - sigma_yy_[i]);
+    const double szz = sigma_zz_[i] += weight * (raw_zz - sigma_zz_[i]);
+    const double syz = sigma_yz_[i] += weight * (raw_yz - sigma_yz_[i]);
+    // 3. Effective stress and stress ratio.
+    const double a = 0.5 * (syy - szz);
+    const double t = std::sqrt(a * a + syz * syz);
+    const double p_eff = 0.5 * (syy + szz) - excess_pore_pressure_[i];
+    const double eta = p_eff > 0 ? t / p_eff : 0.0;
+    const double da = a - dev_a_[i], db = syz - dev_b_[i];
+    dev_a_[i] = a;
+    dev_b_[i] = syz;
+    mean_effective_[i] = p_eff;
+    stress_ratio_[i] = eta;
+    if (!started_) {
+      // The settled fill is consolidated to its own stress ratio: the initial yield surface.
+      sin_phi_mob_[i] = std::min(eta * std::max(p_eff, up.min_mean_stress) /
+                                     (std::max(p_eff, up.min_mean_stress) + cohesion_shift_),
+                                 sin_peak_);
+      continue;
+    }
+    // 5. Skip a particle inside its yield surface: update() would leave its state unchanged.
+    const double pf = std::max(p_eff, up.min_mean_stress);
+    const double eta_yield = eta * pf / (pf + cohesion_shift_);
+    const double mob = sin_phi_mob_[i];
+    const bool on_peak = eta_yield >= peak_test;
+    if (!(eta_yield > mob || on_peak) && !(eta_yield < mob - tol)) continue;
+
+    // 4. Shear strain increment: used only on the peak envelope.
+    const double d_gamma =
+        on_peak ? std::sqrt(da * da + db * db) / elastic_shear_modulus(up, p_eff) : 0.0;
+    ParticleLiquefactionState s;
+    gather(i, s);
+    const double s_before = s.saturation;
+    const double e_before = s.void_ratio;
+    liquefaction::update(up, {p_eff, eta}, d_gamma, s);
+    scatter(i, s);
+    if (s.saturation != s_before) {
+      // 7. Friction follows saturation; 6. the liquefied flag.
+      p.friction[i] = friction_from_saturation(s.saturation);
+      p.rolling_friction[i] = rolling_friction_from_saturation(s.saturation);
+      const bool liq = s.saturation >= s_sat;
+      if (liq && liquefied_at_[i] < 0) liquefied_at_[i] = now;
+      liquefied_[i] = liq ? 1 : 0;
+    }
+    if (s.void_ratio != e_before) {
+      const double target =
+          std::min(radius0_[i] * radius_scale(s.void_ratio, void_ratio0_[i]), radius_cap_);
+      radius_target_[i] = target;
+      worst_radius_error = std::max(worst_radius_error, std::fabs(target - r) / radius0_[i]);
+    }
+  }
+  started_ = true;
+  ++updates_;
+  if (worst_radius_error > def_.radius_tolerance) apply_radii(model);
+}
+
+void CargoLiquefaction::apply_radii(dem::CargoModel& model) {
+  dem::ParticleArrays& p = model.process_particles();
+  const std::size_t n = saturation_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = radius_target_[i];
+    p.radius[i] = r;
+    p.inv_inertia[i] = 2.0 / (p.mass[i] * r * r);
+  }
+  model.radii_changed();
+  ++radius_updates_;
+}
+
+StressPoint CargoLiquefaction::stress_point(std::size_t i) const {
+  return {mean_effective_[i], stress_ratio_[i]};
+}
+
+double CargoLiquefaction::pore_pressure(std::size_t i) const {
+  return pore_water_pressure(def_.soil_water, saturation_[i]) + excess_pore_pressure_[i];
+}
+
+void CargoLiquefaction::set_particle_state(std::size_t i, double saturation, double void_ratio) {
+  if (i >= saturation_.size()) throw std::out_of_range("set_particle_state: no such particle");
+  require(std::isfinite(saturation) && saturation >= 0 && saturation <= def_.ubcsand.s_sat,
+          "set_particle_state: saturation must be in [0, S_sat]");
+  require(std::isfinite(void_ratio) && void_ratio > 0, "set_particle_state: void ratio must be > 0");
+  saturation_[i] = saturation;
+  void_ratio_[i] = void_ratio;
+  const bool liq = saturation >= def_.ubcsand.s_sat;
+  liquefied_[i] = liq ? 1 : 0;
+  if (!liq) liquefied_at_[i] = -1.0;
+  friction_stale_ = true;
+}
+
+LiquefactionSummary CargoLiquefaction::summary() const {
+  LiquefactionSummary s;
+  const std::size_t n = saturation_.size();
+  double liquefied_mass = 0, ms = 0, mu = 0, mue = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = mass_[i];
+    if (liquefied_[i]) {
+      liquefied_mass += m;
+      ++s.liquefied_count;
+    }
+    ms += m * saturation_[i];
+    mu += m * pore_pressure(i);
+    mue += m * excess_pore_pressure_[i];
+  }
+  const double inv = total_mass_ > 0 ? 1.0 / total_mass_ : 0.0;
+  s.liquefied_fraction = liquefied_mass * inv;
+  s.mean_saturation = ms * inv;
+  s.mean_pore_pressure = mu * inv;
+  s.mean_excess_pore_pressure = mue * inv;
+  s.tracked_saturation = n ? saturation_[static_cast<std::size_t>(tracked_)] : 0.0;
+  return s;
+}
+
+CargoLiquefaction& attach_liquefaction(dem::CargoModel& model, const CargoLiquefactionDef& def) {
+  auto process = std::make_unique<CargoLiquefaction>(def, model);
+  CargoLiquefaction& ref = *process;
+  model.attach_process(std::move(process), def.update_interval_steps);
+  return ref;
+}
+
+const CargoLiquefaction* liquefaction_of(const dem::CargoModel& model) {
+  return dynamic_cast<const CargoLiquefaction*>(model.process());
+}
+
+}  // namespace holdwatch::liquefaction

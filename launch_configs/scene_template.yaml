@@ -60,6 +60,47 @@ cargo:
     damping_shear: 0.2                 # beta_s [-], 0 .. 0.99
     dashpot_mode: 3                    # PFC mode 0..3: bit 0 no tension, bit 1 no shear dashpot when sliding
 
+# Liquefaction of the cargo (physics.md section 2): a UBCSAND point model in every disk, run
+# every update_interval_steps DEM steps; saturation rises with compaction, friction falls with
+# saturation, radii follow the void ratio. Needs the cargo component. Leave it out for a dry
+# cargo: no liquefaction state is built and the DEM's process stage stays off.
+liquefaction:
+  update_interval_steps: 10        # k: update every k DEM steps [-], >= 1
+  stress_filter_time_s: 0.05       # time constant of the particle-stress low-pass filter [s]; 0 = off
+  radius_tolerance: 1.0e-3         # relative radius change that triggers a radius update [-], (0, 0.1)
+  specific_gravity: 2.65           # G_s of the solids [-]
+  initial_porosity: 0.5            # n0 [-], (0, 1); e0 = n0 / (1 - n0)
+  saturation_at_liquefaction: 1.0  # S_sat [-], (0, 1]: liquefied at S >= S_sat (point model and curve)
+  initial_saturation: 0.5          # S0 of every disk [-]; leave out to derive it from each layer's
+                                   # moisture_content, S = w G_s / e0 with w = MC / (1 - MC) (refused
+                                   # if above S_sat; MC 0.35 here would give 1.43 at porosity 0.5)
+  tracked_particle_yz_m: [0.0, 0.05]  # [y, z] [m]: the disk nearest it is tracked; default: nearest the CoG
+  ubcsand:                         # point model (physics.md 2.2); defaults are physics.md 2.7's
+    phi_peak_deg: 33.0             # peak friction angle [deg]
+    phi_cv_deg: 32.0               # constant-volume friction angle [deg], <= phi_peak_deg
+    cohesion_pa: 0.0               # c' [Pa]
+    k_b_e: 5.0e5                   # elastic bulk modulus number [-]
+    k_g_e: 1.0e5                   # elastic shear modulus number [-]
+    k_g_p: 1.0e5                   # plastic shear modulus number K_G^p [-] (V4 calibrates 1.5)
+    me: 0.5                        # bulk modulus exponent [-], 0 .. 1
+    ne: 0.5                        # shear modulus exponent [-], 0 .. 1
+    np: 0.5                        # plastic modulus exponent [-], 0 .. 1
+    r_f: 0.98                      # failure ratio [-], (0, 1)
+    p_a_pa: 1.0e5                  # reference pressure P_A [Pa]
+    n1_60: 10                      # (N1)60 [-]; hard = min(1, max(0.5, 0.1 (N1)60))
+    fac_hard: 1.0                  # densification multiplier on secondary surfaces [-], > 0
+    secondary_factor: 4.0          # a in K (a + b n_rev) on secondary surfaces [-] (UBC3D-PLM 4)
+    reversal_factor: 0.5           # b in K (a + b n_rev) [-] (UBC3D-PLM 0.5)
+    fac_post: 1.0                  # floor of the post-liquefaction degradation [-], (0, 1]; 1 = none
+    reversal_tolerance: 0.0        # drop of the stress ratio below the surface that is not a reversal [-]
+    min_mean_stress_pa: 1.0        # floor on p' in the moduli and hardening law [Pa]
+  soil_water:                      # van Genuchten curve (physics.md 2.4)
+    g_a_1_m: 0.5                   # alpha [1/m]
+    g_n: 1.23                      # n [-]
+    g_c: -0.624                    # exponent (-m) [-], < 0
+    s_res: 0.0                     # residual saturation [-], below saturation_at_liquefaction
+    max_suction_head_m: 1.0e5      # dry-end clamp of the suction head [m of water]
+
 # Motion of the hold with the hull.
 motion:
   type: prescribed            # none | prescribed (the parts below need prescribed)

@@ -219,9 +219,10 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
       // 7. Friction follows saturation; 6. the liquefied flag.
       p.friction[i] = friction_from_saturation(s.saturation);
       p.rolling_friction[i] = rolling_friction_from_saturation(s.saturation);
-      const bool liq = s.saturation >= s_sat;
-      if (liq && liquefied_at_[i] < 0) liquefied_at_[i] = now;
-      liquefied_[i] = liq ? 1 : 0;
+      if (s.saturation >= s_sat && !liquefied_[i]) {
+        liquefied_[i] = 1;
+        liquefied_at_[i] = now;
+      }
     }
     if (s.void_ratio != e_before) {
       const double target =

@@ -35,7 +35,11 @@
 //     apply_compaction (design note of ubcsand.hpp). A particle whose η_y lies inside its yield
 //     surface (within reversal_tolerance below sin φ_mob) is skipped: update() would not change
 //     its state (exactly the same branch test, so skipping is not an approximation).
-//  6. Liquefied: S >= S_sat (§2.3); liquefied fraction = liquefied mass / cargo mass. Pore
+//  6. Liquefied: a particle is liquefied from the update at which S first reaches S_sat
+//     (§2.3), and stays so: in V4 a few liquefied disks on the peak envelope dilate past the
+//     undrained (cavitation) headroom, so that S falls a little below S_sat again; the flag is
+//     kept (a liquefied disk has lost its grain structure) and S itself is reported as it is.
+//     Liquefied fraction = liquefied mass / cargo mass. Pore
 //     water pressure u = -ρ_w g ψ(S) (van Genuchten, §2.4) + u_e, computed when asked.
 //  7. Coupling (§2.5): friction μ = friction_from_saturation(S), μ_r =
 //     rolling_friction_from_saturation(S), written for every particle at the first update
@@ -91,7 +95,7 @@ struct LiquefactionSummary {
   double tracked_saturation = 0;      ///< S of the tracked particle [-]
   double mean_pore_pressure = 0;      ///< mass-weighted mean pore water pressure u [Pa]
   double mean_excess_pore_pressure = 0;  ///< mass-weighted mean u_e [Pa]
-  int liquefied_count = 0;            ///< particles with S >= S_sat [-]
+  int liquefied_count = 0;            ///< particles that have reached S_sat [-]
 };
 
 class CargoLiquefaction final : public dem::ParticleProcess {
@@ -118,6 +122,7 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   const std::vector<double>& plastic_shear_strain() const { return plastic_shear_; }
   const std::vector<double>& plastic_volumetric_strain() const { return plastic_volumetric_; }
   const std::vector<std::int32_t>& reversal_count() const { return reversal_count_; }
+  /// 1 once the particle has reached S_sat (kept afterwards, design note item 6).
   const std::vector<std::uint8_t>& liquefied() const { return liquefied_; }
   /// Time at which each particle first liquefied [s] (model time); -1 while it has not.
   const std::vector<double>& liquefaction_time() const { return liquefied_at_; }

@@ -168,3 +168,30 @@ TEST(SceneLoader, TemplateDocumentsEveryKeyTheLoaderReads) {
 
 }  // namespace
 }  // namespace holdwatch::scene
+
+namespace holdwatch::scene {
+namespace {
+
+TEST(LiquefactionSchema, ReadsTheComponentAndRefusesBadValues) {
+  const std::string wet = std::string(kGood) +
+                          "liquefaction: {initial_saturation: 0.6, update_interval_steps: 5, ubcsand: {k_g_p: 2.0}}\n";
+  const Scene s = load_scene_text(wet, "wet.yaml");
+  ASSERT_TRUE(s.liquefaction);
+  EXPECT_EQ(*s.liquefaction->initial_saturation, 0.6);
+  EXPECT_EQ(s.liquefaction->update_interval_steps, 5);
+  EXPECT_EQ(s.liquefaction->ubcsand.k_g_p, 2.0);
+  EXPECT_FALSE(load_scene_text(kGood, "dry.yaml").liquefaction);
+  expect_error(std::string(kGood) + "liquefaction: {colour: blue}\n", "liquefaction.colour", "unknown key");
+  expect_error(std::string(kGood) + "liquefaction: {ubcsand: {phi_cv_deg: 40}}\n", "liquefaction.ubcsand.phi_cv_deg",
+               "phi_peak_deg");
+  expect_error(std::string(kGood) + "liquefaction: {initial_saturation: 1.5}\n", "liquefaction.initial_saturation",
+               "<= 1");
+  expect_error(std::string(kGood) + "liquefaction: {update_interval_steps: 0}\n",
+               "liquefaction.update_interval_steps", "between 1 and");
+  // MC 0.3 at porosity 0.5 with G_s 2.65: S = 1.14, the water does not fit in the pores.
+  expect_error(std::string(kGood) + "liquefaction: {}\n", "liquefaction.initial_porosity", "does not fit");
+  expect_error("liquefaction: {initial_saturation: 0.5}\n", "liquefaction", "needs a cargo component");
+}
+
+}  // namespace
+}  // namespace holdwatch::scene

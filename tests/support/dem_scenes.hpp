@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "sim_core/dem/cargo_model.hpp"
+#include "sim_core/liquefaction/cargo_liquefaction.hpp"
 
 namespace holdwatch::testing {
 
@@ -34,6 +35,33 @@ inline dem::CargoSceneDef single_disk_scene(double r, double width, double heigh
   s.fill.shape = dem::FillShape::kPeak;
   s.fill.peak_y = 0.0;
   return s;
+}
+
+/// The V4 scene (launch_configs/scenes/v4_roll_liquefaction.yaml): 256 disks r = 0.01 m in the
+/// V1 container, fric 0.8, rfric 0.6, rolled 0.3 rad at 1 Hz.
+// Not inlined: GCC 12 reports a false maybe-uninitialized for the inlined layers initializer.
+[[gnu::noinline]] inline dem::CargoSceneDef v4_scene() {
+  dem::CargoSceneDef s = box_scene(256, 0.01);
+  s.fill.seed = 4;
+  s.fill.settle_time = 1.5;
+  s.layers[0].moisture_content = 0.5;
+  s.motion.roll.amplitude = 0.3;
+  s.motion.roll.frequency = 1.0;
+  return s;
+}
+
+/// The V4 liquefaction component with its calibration (the scene file documents it).
+inline liquefaction::CargoLiquefactionDef v4_liquefaction_def() {
+  liquefaction::CargoLiquefactionDef d;
+  d.update_interval_steps = 10;
+  d.stress_filter_time = 0.1;
+  d.initial_porosity = 0.5;
+  d.initial_saturation = 0.5;
+  d.ubcsand.k_g_p = 1.5;
+  d.ubcsand.secondary_factor = 1.0;
+  d.ubcsand.reversal_factor = 0.0;
+  d.ubcsand.reversal_tolerance = 0.05;
+  return d;
 }
 
 /// FNV-1a over the bytes of every particle's position, velocity and spin.

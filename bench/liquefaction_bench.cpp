@@ -1,0 +1,80 @@
+// Cost of the liquefaction update against a plain DEM step on the V4 scene
+// (launch_configs/scenes/v4_roll_liquefaction.yaml), both measured here side by side:
+//   BM_V4Step/dry            DEM step, no process (no particle stress)
+//   BM_V4Step/every_step     DEM step with particle stress + liquefaction update every step
+//   BM_V4Step/every_10       the scene's interval (10 steps)
+// The counter "particle_steps_per_s" is particles x steps / s; the summary printed at the end
+// gives the extra cost of the liquefaction against the dry step (target <= 30 % every step).
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "scene/scene.hpp"
+#include "sim_core/liquefaction/cargo_liquefaction.hpp"
+
+namespace {
+
+using namespace holdwatch;
+
+std::map<int, double>& seconds_per_step() {
+  static std::map<int, double> m;
+  return m;
+}
+
+// interval 0: dry.
+void BM_V4Step(benchmark::State& state) {
+  const int interval = static_cast<int>(state.range(0));
+  const scene::Scene s = scene::load_scene(std::string(HOLDWATCH_SOURCE_DIR) +
+                                           "/launch_configs/scenes/v4_roll_liquefaction.yaml");
+  dem::CargoModel model(*s.cargo);
+  if (interval > 0) {
+    liquefaction::CargoLiquefactionDef def = *s.liquefaction;
+    def.update_interval_steps = interval;
+    liquefaction::attach_liquefaction(model, def);
+  }
+  model.advance(2000);  // into the roll
+  long steps = 0;
+  for (auto _ : state) {
+    model.advance(100);
+    steps += 100;
+  }
+  const double n = static_cast<double>(model.particles().size());
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(n * static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps"] = static_cast<double>(steps);
+  state.SetLabel(interval == 0 ? "dry" : "liquefaction every " + std::to_string(interval));
+}
+BENCHMARK(BM_V4Step)->Arg(0)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
+
+class SideBySide : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.run_type != Run::RT_Iteration) continue;
+      const std::string name = r.benchmark_name();
+      const int arg = std::stoi(name.substr(name.rfind('/') + 1));
+      seconds_per_step()[arg] = r.GetAdjustedRealTime() / 1e3 / 100.0;  // ms per 100 steps
+    }
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  SideBySide reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  auto& m = seconds_per_step();
+  if (m.count(0) && m.count(1) && m.count(10)) {
+    std::printf("\nV4 (256 disks): DEM step %.3g us; with liquefaction every step %.3g us (+%.1f %%); "
+                "every 10 steps %.3g us (+%.1f %%)\n",
+                m[0] * 1e6, m[1] * 1e6, 100.0 * (m[1] / m[0] - 1.0), m[10] * 1e6,
+                100.0 * (m[10] / m[0] - 1.0));
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,533 @@
+#include "sim_core/predictor/predictor.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+#include "sim_core/common/constants.hpp"
+#include "sim_core/liquefaction/soil_water.hpp"
+#include "sim_core/stability/heeling_arm.hpp"
+
+namespace holdwatch::predictor {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Percentiles percentiles(std::vector<double> v) {
+  Percentiles p;
+  if (v.empty()) return p;
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) {
+    const double x = q * static_cast<double>(v.size() - 1);
+    const std::size_t i = static_cast<std::size_t>(std::floor(x));
+    const std::size_t j = std::min(i + 1, v.size() - 1);
+    return v[i] + (x - static_cast<double>(i)) * (v[j] - v[i]);
+  };
+  p.p10 = at(0.1);
+  p.p50 = at(0.5);
+  p.p90 = at(0.9);
+  return p;
+}
+
+// Cubic Hermite through (t0, x0, v0) and (t1, x1, v1): value, rate, acceleration at t.
+void hermite(double t0, double x0, double v0, double t1, double x1, double v1, double t, double& x,
+             double& v, double& a) {
+  const double h = t1 - t0;
+  if (h <= 0) {
+    x = x1;
+    v = v1;
+    a = 0;
+    return;
+  }
+  const double s = std::clamp((t - t0) / h, 0.0, 1.0);
+  const double s2 = s * s, s3 = s2 * s;
+  x = (2 * s3 - 3 * s2 + 1) * x0 + (s3 - 2 * s2 + s) * h * v0 + (-2 * s3 + 3 * s2) * x1 + (s3 - s2) * h * v1;
+  v = ((6 * s2 - 6 * s) * x0 + (3 * s2 - 4 * s + 1) * h * v0 + (-6 * s2 + 6 * s) * x1 + (3 * s2 - 2 * s) * h * v1) / h;
+  a = ((12 * s - 6) * x0 + (6 * s - 4) * h * v0 + (-12 * s + 6) * x1 + (6 * s - 2) * h * v1) / (h * h);
+}
+
+}  // namespace
+
+Predictor::Predictor(const PredictorDef& def)
+    : def_(def), imu_guard_(def.imu_guard), roll_id_(def.roll_identification) {
+  if (def_.holds.empty()) throw std::invalid_argument("the predictor needs at least one monitored hold");
+  for (const MonitoredHoldDef& h : def_.holds) {
+    HoldRuntime rt;
+    dem::CargoSceneDef scene = h.model;
+    scene.motion = {};
+    rt.model = std::make_unique<dem::CargoModel>(scene);
+    rt.model->use_external_kinematics(true);
+    if (h.with_liquefaction) liquefaction::attach_liquefaction(*rt.model, h.liquefaction);
+    rt.cog0 = rt.model->observe().centre_of_gravity;
+    rt.scale = h.hold_length / scene.thickness;
+    for (std::size_t s = 0; s < h.sensors.size(); ++s) rt.guards.emplace_back(def_.pressure_guard);
+    holds_.push_back(std::move(rt));
+    HoldNowcast n;
+    n.hold = h.hold;
+    n.sensor_pressure.assign(h.sensors.size(), 0.0);
+    nowcast_.push_back(n);
+  }
+  add_alert_rules();
+  update_nowcast();
+}
+
+void Predictor::add_alert_rules() {
+  const AlertThresholds& a = def_.alerts;
+  const auto rule = [&](const std::string& id, int code, int instance, const std::string& title,
+                        const std::string& quantity, const std::string& unit, AlertPriority priority,
+                        bool higher, double threshold, double clear) {
+    AlertRule r;
+    r.id = id;
+    r.code = code;
+    r.instance = instance;
+    r.title = title;
+    r.quantity = quantity;
+    r.unit = unit;
+    r.priority = priority;
+    r.higher_is_worse = higher;
+    r.threshold = threshold;
+    r.clear_threshold = clear;
+    r.min_on_time = a.min_on_time;
+    r.min_off_time = a.min_off_time;
+    r.escalation_time = a.escalation_time;
+    return alerts_.add_rule(r);
+  };
+  for (const MonitoredHoldDef& h : def_.holds) {
+    const std::string k = std::to_string(h.hold);
+    rule_onset_.push_back(rule("liquefaction_onset", 9101, h.hold, "CARGO LIQUEFACTION ONSET HOLD " + k,
+                               "liquefied fraction of hold " + k, "", AlertPriority::kCaution, true,
+                               a.onset_fraction, 0.5 * a.onset_fraction));
+    rule_forecast_.push_back(rule("liquefaction_forecast", 9102, h.hold, "LIQUEFACTION FORECAST HOLD " + k,
+                                  "probability that hold " + k + " liquefies within the horizon", "",
+                                  AlertPriority::kWarning, true, a.forecast_probability,
+                                  0.5 * a.forecast_probability));
+    rule_liquefied_.push_back(rule("cargo_liquefied", 9103, h.hold, "CARGO LIQUEFIED HOLD " + k,
+                                   "liquefied fraction of hold " + k, "", AlertPriority::kWarning, true,
+                                   a.liquefied_fraction, 0.8 * a.liquefied_fraction));
+    for (std::size_t s = 0; s < h.sensors.size(); ++s) {
+      rule_sensor_lost_.push_back(rule("sensor_lost", 9201, h.hold * 100 + h.sensors[s].index,
+                                       "PORE PRESSURE SENSOR LOST HOLD " + k,
+                                       "seconds without valid readings from sensor " + std::to_string(h.sensors[s].index) + " of hold " + k,
+                                       "s", AlertPriority::kCaution, true, def_.pressure_guard.lost_after,
+                                       0.5 * def_.pressure_guard.lost_after));
+    }
+  }
+  rule_heel_forecast_ = rule("heel_forecast", 9104, 0, "HEEL FROM CARGO SHIFT FORECAST",
+                             "probability of a heel beyond the limit within the horizon", "",
+                             AlertPriority::kWarning, true, a.heel_forecast_probability,
+                             0.5 * a.heel_forecast_probability);
+  rule_heel_ = rule("heel_from_cargo_shift", 9105, 0, "HEEL FROM CARGO SHIFT", "static heel from the cargo shift",
+                    "rad", AlertPriority::kAlarm, true, a.heel_limit, 0.8 * a.heel_limit);
+  rule_residual_ = rule("residual_stability", 9106, 0, "RESIDUAL STABILITY LOW",
+                        "residual area between GZ and the heeling arm", "m rad", AlertPriority::kAlarm, false,
+                        a.residual_area_min, 1.15 * a.residual_area_min);
+  rule_is_code_ = rule("is_code_criteria", 9107, 0, "INTACT STABILITY CRITERIA NOT MET",
+                       "IS Code 2.2 criteria failing", "", AlertPriority::kWarning, true, 1, 0.5);
+}
+
+GuardResult Predictor::on_imu(const ImuInput& s, double now) {
+  const GuardResult r = imu_guard_.check(s, now);
+  if (r.verdict == InputVerdict::kRejected) return r;
+  if (r.issue == InputIssue::kClockReset) knots_ = 0;
+  ImuKnot k;
+  k.t = s.stamp;
+  k.roll = s.roll;
+  k.rate = s.roll_rate;
+  k.has_accel = def_.use_accelerometer && std::abs(s.accel_z) > 1.0;
+  k.specific_force = {s.accel_y, s.accel_z};
+  if (knots_ == 0) {
+    prev_ = k;
+    last_ = k;
+    time_ = std::max(time_, k.t);
+  } else {
+    prev_ = last_;
+    last_ = k;
+  }
+  ++knots_;
+  roll_id_.add(s.stamp, s.roll);
+  return r;
+}
+
+dem::HoldKinematics Predictor::kinematics_at(double t) const {
+  dem::HoldKinematics k;
+  double x = last_.roll, v = last_.rate, a = 0;
+  if (knots_ >= 2) hermite(prev_.t, prev_.roll, prev_.rate, last_.t, last_.roll, last_.rate, t, x, v, a);
+  k.roll = x;
+  k.roll_rate = v;
+  k.roll_acceleration = a;
+  if (last_.has_accel) {
+    // a_O = R f + g_world, g_world = (0, -g): the uniform field becomes -f exactly.
+    const double w = knots_ >= 2 && last_.t > prev_.t ? std::clamp((t - prev_.t) / (last_.t - prev_.t), 0.0, 1.0) : 1.0;
+    const double fy = prev_.specific_force.y + w * (last_.specific_force.y - prev_.specific_force.y);
+    const double fz = prev_.specific_force.z + w * (last_.specific_force.z - prev_.specific_force.z);
+    const double c = std::cos(x), s = std::sin(x);
+    k.origin_acceleration = {c * fy - s * fz, s * fy + c * fz - def_.gravity};
+  }
+  return k;
+}
+
+void Predictor::advance() {
+  if (knots_ == 0 || last_.t <= time_) return;
+  for (HoldRuntime& h : holds_) {
+    dem::CargoModel& m = *h.model;
+    // The model keeps its own clock; map it onto the IMU time line.
+    const double offset = time_ - m.time();
+    const long steps = std::lround((last_.t - time_) / m.dt());
+    m.reset_wall_load();
+    for (long s = 0; s < steps; ++s) {
+      m.set_kinematics(kinematics_at(m.time() + offset + m.dt()));
+      m.step();
+    }
+  }
+  time_ = last_.t;
+  update_nowcast();
+}
+
+void Predictor::update_nowcast() {
+  for (std::size_t i = 0; i < holds_.size(); ++i) {
+    HoldRuntime& h = holds_[i];
+    HoldNowcast& n = nowcast_[i];
+    const dem::CargoObservables o = h.model->observe();
+    n.time = time_;
+    n.cog_shift_y = o.centre_of_gravity.y - h.cog0.y;
+    n.cog_shift_z = o.centre_of_gravity.z - h.cog0.z;
+    n.cargo_moment = o.wall_moment * h.scale;
+    n.cargo_mass = h.model->total_mass() * h.scale;
+    n.healthy = o.finite && o.particles_outside == 0;
+    n.saturation_correction = h.correction;
+    if (const auto* liq = liquefaction::liquefaction_of(*h.model)) {
+      const liquefaction::LiquefactionSummary s = liq->summary();
+      n.liquefied_fraction = s.liquefied_fraction;
+      n.mean_saturation = s.mean_saturation;
+    }
+    for (std::size_t s = 0; s < def_.holds[i].sensors.size(); ++s) {
+      n.sensor_pressure[s] = model_sensor_pressure(i, def_.holds[i].sensors[s]);
+    }
+  }
+  double moment = 0, dy = 0, dz = 0, mass = 0;
+  for (const HoldNowcast& n : nowcast_) {
+    moment += n.cargo_moment;
+    dy += n.cargo_mass * n.cog_shift_y;
+    dz += n.cargo_mass * n.cog_shift_z;
+    mass += n.cargo_mass;
+  }
+  assessment_ = assess_moment(moment, mass > 0 ? dy / mass : 0, mass > 0 ? dz / mass : 0, mass);
+  const double alpha = 1.0 - std::exp(-1.0 / 60.0);
+  mean_cargo_moment_ += alpha * (moment - mean_cargo_moment_);
+}
+
+Assessment Predictor::assess_moment(double total_moment, double dy, double dz, double mass) const {
+  Assessment a;
+  a.total_cargo_moment = total_moment;
+  const stability::HeelingArm arm = stability::HeelingArm::from_cargo_shift(mass, dy, dz, def_.ship.displacement);
+  const stability::HeelingArm toward = arm.toward_positive();
+  const stability::StaticHeel heel = stability::static_heel_angle(def_.ship.gz, toward);
+  a.heel = heel.angle;
+  a.capsizes = !heel.found;
+  a.residual_area = stability::residual_area(def_.ship.gz, toward, def_.ship.flooding_angle).area;
+  a.is_code = stability::assess_is_code(def_.ship.gz, def_.ship.flooding_angle);
+  a.grain_code = stability::assess_grain_code(def_.ship.gz, arm, def_.ship.flooding_angle, def_.ship.deck_edge_angle);
+  return a;
+}
+
+double Predictor::model_sensor_pressure(std::size_t hold, const SensorPlacement& s) const {
+  const dem::CargoModel& m = *holds_[hold].model;
+  const auto* liq = liquefaction::liquefaction_of(m);
+  if (!liq) return 0.0;
+  const dem::ParticleArrays& p = m.particles();
+  double sum = 0;
+  int n = 0;
+  double best = kInf, nearest = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double d = std::hypot(p.y[i] - s.y, p.z[i] - s.z);
+    if (d <= s.radius) {
+      sum += liq->pore_pressure(i);
+      ++n;
+    }
+    if (d < best) {
+      best = d;
+      nearest = liq->pore_pressure(i);
+    }
+  }
+  // A sensor the coarse model's particles have left reads the nearest particle.
+  return n > 0 ? sum / n : nearest;
+}
+
+GuardResult Predictor::on_pressure(int hold, int index, double stamp, double pressure, double now) {
+  for (std::size_t i = 0; i < def_.holds.size(); ++i) {
+    if (def_.holds[i].hold != hold) continue;
+    for (std::size_t s = 0; s < def_.holds[i].sensors.size(); ++s) {
+      if (def_.holds[i].sensors[s].index != index) continue;
+      const GuardResult r = holds_[i].guards[s].check(stamp, pressure, now);
+      if (r.verdict == InputVerdict::kRejected || holds_[i].guards[s].stuck()) return r;
+      if (def_.assimilation.enabled) {
+        const double dt = std::max(0.0, std::min(stamp - last_pressure_time_, 10.0));
+        nudge(i, def_.holds[i].sensors[s], pressure - kAtmosphericPressure, dt > 0 ? dt : 0.5);
+        last_pressure_time_ = std::max(last_pressure_time_, stamp);
+      }
+      return r;
+    }
+  }
+  return {InputVerdict::kRejected, InputIssue::kUnknownFrame};
+}
+
+void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double measured, double dt) {
+  dem::CargoModel& m = *holds_[hold].model;
+  auto* liq = const_cast<liquefaction::CargoLiquefaction*>(liquefaction::liquefaction_of(m));
+  if (!liq) return;
+  const liquefaction::SoilWaterParams& sw = liq->def().soil_water;
+  const double modelled = model_sensor_pressure(hold, s);
+  // Only the suction range carries saturation information (above S_sat the reading is excess
+  // pore pressure, which the model builds itself).
+  if (measured >= 0 && modelled >= 0) return;
+  const dem::ParticleArrays& p = m.particles();
+  // Mean saturation near the sensor and the curve's slope there.
+  double s_mean = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (std::hypot(p.y[i] - s.y, p.z[i] - s.z) <= s.radius) {
+      s_mean += liq->saturation()[i];
+      ++n;
+    }
+  }
+  s_mean = n > 0 ? s_mean / n : liq->summary().mean_saturation;
+  const double ds_probe = 1e-3;
+  const double s_lo = std::clamp(s_mean - ds_probe, sw.s_res + 1e-6, sw.s_sat - 2 * ds_probe);
+  const double slope = (liquefaction::pore_water_pressure(sw, s_lo + 2 * ds_probe) -
+                        liquefaction::pore_water_pressure(sw, s_lo)) / (2 * ds_probe);
+  if (!(slope > 0) || !std::isfinite(slope)) return;
+  const double gain = 1.0 - std::exp(-dt / def_.assimilation.time_constant);
+  const double ds = std::clamp(gain * (measured - modelled) / slope, -def_.assimilation.max_step,
+                               def_.assimilation.max_step);
+  const double sensors = static_cast<double>(std::max<std::size_t>(1, def_.holds[hold].sensors.size()));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool near = std::hypot(p.y[i] - s.y, p.z[i] - s.z) <= s.radius;
+    // The cargo-wide share of this sensor's correction, plus the local remainder near it.
+    const double share = near ? 1.0 : 1.0 / sensors;
+    const double si = std::clamp(liq->saturation()[i] + share * ds, sw.s_res + 1e-6, sw.s_sat);
+    liq->set_particle_state(i, si, liq->void_ratio()[i]);
+  }
+  holds_[hold].correction += ds / sensors;
+}
+
+void Predictor::assess(double t) {
+  const ForecastResult& f = forecast_;
+  for (std::size_t i = 0; i < holds_.size(); ++i) {
+    const HoldNowcast& n = nowcast_[i];
+    char cause[200];
+    std::snprintf(cause, sizeof cause, "mean saturation %.3f, CoG shift %.3f m", n.mean_saturation, n.cog_shift_y);
+    alerts_.update(rule_onset_[i], t, n.liquefied_fraction, kInf, cause);
+    double p = 0, ttb = kInf;
+    if (f.valid) {
+      const std::string name = "liquefied_fraction_hold_" + std::to_string(n.hold);
+      for (const ThresholdCrossing& c : f.crossings) {
+        if (c.name == name) {
+          p = c.probability;
+          ttb = c.probability > 0 ? c.time.p50 - (t - f.start_time) : kInf;
+        }
+      }
+    }
+    alerts_.update(rule_liquefied_[i], t, n.liquefied_fraction, n.liquefied_fraction >= def_.alerts.liquefied_fraction ? 0 : ttb, cause);
+    std::snprintf(cause, sizeof cause, "forecast of %d members over %.0f s", f.members, f.horizon);
+    if (f.valid) alerts_.update(rule_forecast_[i], t, p, std::max(0.0, ttb), cause);
+  }
+  const Assessment& a = assessment_;
+  char cause[200];
+  std::snprintf(cause, sizeof cause, "total cargo moment %.3g N m, Grain Code heel %s", a.total_cargo_moment,
+                a.grain_code.heel_angle.pass ? "within limit" : "beyond limit");
+  alerts_.update(rule_heel_, t, a.capsizes ? kPi : a.heel, kInf, cause);
+  alerts_.update(rule_residual_, t, a.residual_area, kInf, cause);
+  alerts_.update(rule_is_code_, t, a.is_code.all_pass ? 0.0 : 1.0, kInf, "current loading condition");
+  if (f.valid) {
+    for (const ThresholdCrossing& c : f.crossings) {
+      if (c.name == "heel") {
+        alerts_.update(rule_heel_forecast_, t, c.probability,
+                       c.probability > 0 ? std::max(0.0, c.time.p50 - (t - f.start_time)) : kInf,
+                       "forecast heel from cargo shift");
+      }
+    }
+  }
+  std::size_t r = 0;
+  for (std::size_t i = 0; i < holds_.size(); ++i) {
+    for (std::size_t s = 0; s < holds_[i].guards.size(); ++s, ++r) {
+      const PressureGuard& g = holds_[i].guards[s];
+      const double silent = g.lost(t) ? def_.pressure_guard.lost_after + 1 : 0.0;
+      alerts_.update(rule_sensor_lost_[r], t, silent, kInf, g.lost(t) ? "no valid reading" : "");
+    }
+  }
+  alerts_.tick(t);
+}
+
+bool Predictor::forecast_due(double t) const {
+  return def_.forecast.enabled && roll_id_.estimate().valid && t - last_forecast_start_ >= def_.forecast.period;
+}
+
+void Predictor::take_forecast(const ForecastResult& f) { forecast_ = f; }
+
+ForecastResult Predictor::forecast(int members) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const ForecastDef& fd = def_.forecast;
+  ForecastResult out;
+  out.start_time = time_;
+  out.horizon = fd.horizon;
+  last_forecast_start_ = time_;
+  const int m_count = members > 0 ? members : fd.members;
+  out.members = m_count;
+  const std::size_t nh = holds_.size();
+  const int samples = static_cast<int>(std::floor(fd.horizon / fd.output_step)) + 1;
+  for (int k = 0; k < samples; ++k) out.times.push_back(k * fd.output_step);
+  // Per member series: [member][sample].
+  struct MemberSeries {
+    std::vector<std::vector<double>> liquefied;  // [hold][sample]
+    std::vector<double> moment, heel, residual;
+  };
+  std::vector<MemberSeries> series(static_cast<std::size_t>(m_count));
+  const double base_moment = mean_cargo_moment_;
+  const double dy0 = 0;  // shifts are relative to each hold's settled state already
+  (void)dy0;
+  const auto run_member = [&](int m) {
+    MemberSeries& ms = series[static_cast<std::size_t>(m)];
+    ms.liquefied.assign(nh, std::vector<double>(static_cast<std::size_t>(samples), 0.0));
+    ms.moment.assign(static_cast<std::size_t>(samples), 0.0);
+    ms.heel = ms.moment;
+    ms.residual = ms.moment;
+    std::vector<dem::CargoModel> models;
+    models.reserve(nh);
+    for (const HoldRuntime& h : holds_) models.push_back(*h.model);
+    RollFuture future(roll_id_, def_.ship.roll_inertia, fd.seed * 1000003ULL + static_cast<std::uint64_t>(m));
+    const double h = future.step();
+    double phi_prev = last_.roll, phi_prev2 = last_.roll;
+    double moment_change = 0;
+    double t = 0;
+    int next_sample = 0;
+    const auto record = [&](int k) {
+      double moment = 0, dy = 0, dz = 0, mass = 0;
+      for (std::size_t i = 0; i < nh; ++i) {
+        const dem::CargoObservables o = models[i].observe();
+        const double scale = holds_[i].scale;
+        const double cm = models[i].total_mass() * scale;
+        moment += o.wall_moment * scale;
+        dy += cm * (o.centre_of_gravity.y - holds_[i].cog0.y);
+        dz += cm * (o.centre_of_gravity.z - holds_[i].cog0.z);
+        mass += cm;
+        if (const auto* liq = liquefaction::liquefaction_of(models[i])) {
+          ms.liquefied[i][static_cast<std::size_t>(k)] = liq->summary().liquefied_fraction;
+        }
+      }
+      const Assessment a = assess_moment(moment, mass > 0 ? dy / mass : 0, mass > 0 ? dz / mass : 0, mass);
+      ms.moment[static_cast<std::size_t>(k)] = moment;
+      ms.heel[static_cast<std::size_t>(k)] = a.capsizes ? kPi : a.heel;
+      ms.residual[static_cast<std::size_t>(k)] = a.residual_area;
+      return moment;
+    };
+    record(next_sample++);
+    while (next_sample < samples) {
+      const double phi = future.advance(moment_change);
+      const double rate = (phi - phi_prev) / h;
+      const double accel = (phi - 2 * phi_prev + phi_prev2) / (h * h);
+      double moment_now = 0;
+      for (std::size_t i = 0; i < nh; ++i) {
+        dem::CargoModel& model = models[i];
+        const long steps = std::max(1L, std::lround(h / model.dt()));
+        model.reset_wall_load();
+        for (long s = 0; s < steps; ++s) {
+          const double w = static_cast<double>(s + 1) / static_cast<double>(steps);
+          dem::HoldKinematics k;
+          k.roll = phi_prev + w * (phi - phi_prev);
+          k.roll_rate = rate;
+          k.roll_acceleration = accel;
+          model.set_kinematics(k);
+          model.step();
+        }
+        moment_now += model.observe().wall_moment * holds_[i].scale;
+      }
+      moment_change = moment_now - base_moment;
+      phi_prev2 = phi_prev;
+      phi_prev = phi;
+      t += h;
+      if (t + 1e-9 >= out.times[static_cast<std::size_t>(next_sample)]) record(next_sample++);
+    }
+  };
+  const int threads = std::max(1, std::min(fd.threads, m_count));
+  std::vector<std::thread> pool;
+  for (int w = 0; w < threads; ++w) {
+    pool.emplace_back([&, w] {
+      for (int m = w; m < m_count; m += threads) run_member(m);
+    });
+  }
+  for (std::thread& th : pool) th.join();
+
+  // Percentiles and crossings.
+  out.liquefied.assign(nh, {});
+  for (int k = 0; k < samples; ++k) {
+    const std::size_t ks = static_cast<std::size_t>(k);
+    for (std::size_t i = 0; i < nh; ++i) {
+      std::vector<double> v;
+      for (const MemberSeries& ms : series) v.push_back(ms.liquefied[i][ks]);
+      out.liquefied[i].push_back(percentiles(v));
+    }
+    std::vector<double> mo, he, re;
+    for (const MemberSeries& ms : series) {
+      mo.push_back(ms.moment[ks]);
+      he.push_back(ms.heel[ks]);
+      re.push_back(ms.residual[ks]);
+    }
+    out.cargo_moment.push_back(percentiles(mo));
+    out.heel.push_back(percentiles(he));
+    out.residual_area.push_back(percentiles(re));
+  }
+  const auto crossing = [&](const std::string& name, auto&& crossed) {
+    ThresholdCrossing c;
+    c.name = name;
+    std::vector<double> times;
+    for (const MemberSeries& ms : series) {
+      for (int k = 0; k < samples; ++k) {
+        if (crossed(ms, static_cast<std::size_t>(k))) {
+          times.push_back(out.times[static_cast<std::size_t>(k)]);
+          break;
+        }
+      }
+    }
+    c.probability = static_cast<double>(times.size()) / std::max(1, m_count);
+    c.time = percentiles(times);
+    out.crossings.push_back(c);
+  };
+  for (std::size_t i = 0; i < nh; ++i) {
+    crossing("liquefied_fraction_hold_" + std::to_string(def_.holds[i].hold),
+             [&](const MemberSeries& ms, std::size_t k) { return ms.liquefied[i][k] >= fd.liquefied_threshold; });
+  }
+  crossing("heel", [&](const MemberSeries& ms, std::size_t k) { return ms.heel[k] >= fd.heel_threshold; });
+  crossing("residual_area",
+           [&](const MemberSeries& ms, std::size_t k) { return ms.residual[k] < fd.residual_area_threshold; });
+  out.valid = true;
+  out.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return out;
+}
+
+PredictorHealth Predictor::health(double now) const {
+  PredictorHealth h;
+  h.imu_accepted = imu_guard_.counters().accepted;
+  h.imu_rejected = imu_guard_.counters().rejected;
+  h.last_imu_issue = imu_guard_.counters().last_issue;
+  for (std::size_t i = 0; i < holds_.size(); ++i) {
+    for (std::size_t s = 0; s < holds_[i].guards.size(); ++s) {
+      const int id = def_.holds[i].hold * 100 + def_.holds[i].sensors[s].index;
+      if (holds_[i].guards[s].lost(now)) h.lost_sensors.push_back(id);
+      if (holds_[i].guards[s].stuck()) h.stuck_sensors.push_back(id);
+    }
+  }
+  const RollModelEstimate e = roll_id_.estimate();
+  h.roll_model_valid = e.valid;
+  h.natural_frequency = e.natural_frequency;
+  h.damping_ratio = e.damping_ratio;
+  h.nowcast_lag = imu_guard_.has_data() ? imu_guard_.last_stamp() - time_ : 0;
+  h.forecast_members = forecast_.members;
+  h.degraded = forecast_.degraded;
+  return h;
+}
+
+}  // namespace holdwatch::predictor

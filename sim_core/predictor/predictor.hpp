@@ -1,0 +1,245 @@
+// The liquefaction predictor's core (system.md "The predictor"): nowcast, assimilation,
+// forecast and assessment for the monitored holds, free of any middleware. A node feeds it
+// sensor samples and reads its outputs; the same object runs in-process, over ROS, LCM or DDS
+// and under bag replay.
+//
+// Design notes
+// * Nowcast: one reduced cargo model (coarse DEM + liquefaction) per monitored hold, integrated
+//   in the hold frame and driven by the measured motion: roll and roll rate from the IMU
+//   (Hermite-interpolated between samples, so the roll acceleration is the interpolant's), and,
+//   when the accelerometer is trusted, the uniform field -f (f the specific force the IMU
+//   measures, which already holds gravity and the sway/heave acceleration). advance_to(t)
+//   brings every hold to the newest sample time.
+// * Assimilation (nudging): each pore-pressure reading is compared with the model's pore
+//   pressure at the sensor (mean over the particles within the sensor radius). In the
+//   unsaturated range the difference is turned into a saturation difference through the slope of
+//   the van Genuchten curve and relaxed with time constant tau: particles near the sensor take
+//   the local correction, every particle of the hold takes the mean correction of its sensors
+//   (the cargo-wide moisture error is the main uncertainty: a wrong declared moisture). The
+//   accumulated cargo-wide correction is the online estimate of the initial-saturation error.
+//   Nudging was chosen over an ensemble Kalman filter because one DEM per hold is what the
+//   real-time budget affords; the test starts with the moisture wrong by 3 points and checks
+//   that the liquefied fraction converges.
+// * Forecast: copies of the nowcast models run ahead over the horizon, each driven by a seeded
+//   roll future of the identified roll model and coupled two-way through the change of the
+//   total cargo moment; percentiles over members and threshold crossings (probability, time).
+//   Members run on up to `threads` threads; results depend only on the state and the seeds.
+// * Assessment: heeling arm from the cargo CoG shift of every monitored hold (ship scale),
+//   static heel, residual area, IS Code on the current condition, Grain Code cargo-shift
+//   criteria; alert rules over nowcast and forecast.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim_core/dem/cargo_model.hpp"
+#include "sim_core/liquefaction/cargo_liquefaction.hpp"
+#include "sim_core/predictor/alert_manager.hpp"
+#include "sim_core/predictor/input_guard.hpp"
+#include "sim_core/predictor/roll_identification.hpp"
+#include "sim_core/stability/criteria.hpp"
+#include "sim_core/stability/gz_curve.hpp"
+
+namespace holdwatch::predictor {
+
+struct SensorPlacement {
+  int index = 0;          ///< sensor number j of /hold/<k>/pore_pressure/<j>
+  double y = 0, z = 0;    ///< position in the hold section [m]
+  double radius = 1.0;    ///< particles within this distance are averaged [m]
+};
+
+struct MonitoredHoldDef {
+  int hold = 1;                              ///< hold number k
+  dem::CargoSceneDef model;                  ///< reduced cargo model (motion ignored)
+  liquefaction::CargoLiquefactionDef liquefaction;
+  bool with_liquefaction = true;             ///< false: a dry cargo (no liquefaction state)
+  double hold_length = 25;                   ///< ship-scale length of the hold [m]
+  std::vector<SensorPlacement> sensors;
+};
+
+struct ShipStabilityDef {
+  stability::GzCurve gz;            ///< intact GZ of the loaded ship
+  double displacement = 6.6e7;      ///< Delta [kg]
+  double roll_inertia = 1e10;       ///< I44 + A44 of the loaded ship [kg m^2]
+  double flooding_angle = 0.785;    ///< theta_f [rad]
+  double deck_edge_angle = 0.31;    ///< [rad]
+};
+
+struct AssimilationDef {
+  bool enabled = true;
+  double time_constant = 30;   ///< nudging relaxation tau [s]
+  double max_step = 0.02;      ///< largest saturation change per reading [-]
+};
+
+struct ForecastDef {
+  bool enabled = true;
+  double horizon = 120;        ///< [s]
+  double period = 30;          ///< time between forecast starts [s]
+  int members = 8;
+  int threads = 2;
+  std::uint64_t seed = 1;
+  double output_step = 2.0;    ///< sampling of the forecast series [s]
+  double liquefied_threshold = 0.5;  ///< liquefied fraction counted as "liquefied" [-]
+  double heel_threshold = 0.2094;    ///< 12 deg [rad]
+  double residual_area_threshold = 0.075;  ///< [m rad]
+};
+
+struct AlertThresholds {
+  double onset_fraction = 0.05;        ///< caution: liquefaction has begun [-]
+  double liquefied_fraction = 0.5;     ///< warning: hold liquefied [-]
+  double forecast_probability = 0.5;   ///< warning: P(liquefied within horizon) [-]
+  double heel_forecast_probability = 0.3;  ///< warning: P(heel > limit within horizon) [-]
+  double heel_limit = 0.2094;          ///< alarm: static heel from cargo shift [rad] (12 deg)
+  double residual_area_min = 0.075;    ///< alarm [m rad]
+  double min_on_time = 5;              ///< [s]
+  double min_off_time = 30;            ///< [s]
+  double escalation_time = 300;        ///< [s]
+};
+
+struct PredictorDef {
+  std::vector<MonitoredHoldDef> holds;
+  ShipStabilityDef ship;
+  RollIdentificationDef roll_identification;
+  AssimilationDef assimilation;
+  ForecastDef forecast;
+  AlertThresholds alerts;
+  ImuGuardDef imu_guard;
+  PressureGuardDef pressure_guard;
+  bool use_accelerometer = true;
+  double gravity = 9.81;
+};
+
+/// Nowcast of one hold.
+struct HoldNowcast {
+  int hold = 0;
+  double time = 0;
+  double liquefied_fraction = 0;   ///< [-]
+  double mean_saturation = 0;      ///< [-]
+  double cog_shift_y = 0, cog_shift_z = 0;  ///< from the settled state [m]
+  double cargo_moment = 0;         ///< wall moment about the roll axis, ship scale [N m]
+  double cargo_mass = 0;           ///< ship scale [kg]
+  std::vector<double> sensor_pressure;  ///< model pore pressure at each sensor, gauge [Pa]
+  double saturation_correction = 0;     ///< accumulated cargo-wide nudging [-]
+  bool healthy = true;
+};
+
+struct Assessment {
+  double heel = 0;                 ///< static heel from the cargo shift [rad] (pi: none)
+  bool capsizes = false;
+  double residual_area = 0;        ///< [m rad]
+  stability::IsCodeResult is_code;
+  stability::GrainCodeResult grain_code;
+  double total_cargo_moment = 0;   ///< [N m]
+};
+
+struct Percentiles {
+  double p10 = 0, p50 = 0, p90 = 0;
+};
+
+struct ThresholdCrossing {
+  std::string name;          ///< e.g. "liquefied_fraction_hold_2", "heel", "residual_area"
+  double probability = 0;    ///< share of members that cross within the horizon [-]
+  Percentiles time;          ///< time to crossing over the crossing members [s from start]
+};
+
+struct ForecastResult {
+  bool valid = false;
+  double start_time = 0;     ///< nowcast time it started from [s]
+  double horizon = 0;
+  int members = 0;
+  std::vector<double> times;                        ///< from start [s]
+  std::vector<std::vector<Percentiles>> liquefied;  ///< [hold][time]
+  std::vector<Percentiles> cargo_moment;            ///< total [N m]
+  std::vector<Percentiles> heel;                    ///< [rad]
+  std::vector<Percentiles> residual_area;           ///< [m rad]
+  std::vector<ThresholdCrossing> crossings;
+  double wall_seconds = 0;
+  std::string degraded;      ///< non-empty when the budget forced a smaller forecast
+};
+
+struct PredictorHealth {
+  long imu_accepted = 0, imu_rejected = 0;
+  InputIssue last_imu_issue = InputIssue::kNone;
+  std::vector<int> lost_sensors;      ///< hold * 100 + index of sensors lost now
+  std::vector<int> stuck_sensors;
+  bool roll_model_valid = false;
+  double natural_frequency = 0, damping_ratio = 0;
+  double nowcast_lag = 0;             ///< newest IMU stamp minus nowcast time [s]
+  int forecast_members = 0;
+  std::string degraded;
+};
+
+class Predictor {
+ public:
+  /// Builds and settles every hold's reduced model. Throws std::invalid_argument when a hold
+  /// definition is inconsistent.
+  explicit Predictor(const PredictorDef& def);
+
+  /// One IMU sample; `now` is the receive clock [s]. Bad input is rejected and counted.
+  GuardResult on_imu(const ImuInput& sample, double now);
+  /// One pore-pressure reading (absolute [Pa]) of sensor `index` in hold `hold`.
+  GuardResult on_pressure(int hold, int index, double stamp, double pressure, double now);
+  /// Brings the nowcast to the newest accepted IMU time. Cheap when nothing new arrived.
+  void advance();
+  /// Evaluates alert rules at time t (nowcast and the latest forecast).
+  void assess(double t);
+  /// Runs a forecast from the current nowcast now (synchronously; the caller decides the
+  /// thread). `members` <= 0 uses the definition's count.
+  ForecastResult forecast(int members = 0);
+  /// Forecast due at time t (period elapsed since the last start)?
+  bool forecast_due(double t) const;
+  void take_forecast(const ForecastResult& f);
+
+  double time() const { return time_; }
+  const std::vector<HoldNowcast>& nowcast() const { return nowcast_; }
+  const Assessment& assessment() const { return assessment_; }
+  const ForecastResult& latest_forecast() const { return forecast_; }
+  AlertManager& alerts() { return alerts_; }
+  const AlertManager& alerts() const { return alerts_; }
+  PredictorHealth health(double now) const;
+  const PredictorDef& def() const { return def_; }
+  const RollIdentifier& roll_identifier() const { return roll_id_; }
+  const dem::CargoModel& hold_model(std::size_t i) const { return *holds_[i].model; }
+
+ private:
+  struct HoldRuntime {
+    std::unique_ptr<dem::CargoModel> model;
+    dem::Vec2 cog0;
+    double scale = 1;  ///< hold length / section thickness
+    double correction = 0;
+    std::vector<PressureGuard> guards;
+  };
+  struct ImuKnot {
+    double t = 0, roll = 0, rate = 0;
+    dem::Vec2 specific_force{0, 9.81};
+    bool has_accel = false;
+  };
+  dem::HoldKinematics kinematics_at(double t) const;
+  void update_nowcast();
+  Assessment assess_moment(double total_moment, double weighted_dy, double weighted_dz, double mass) const;
+  double model_sensor_pressure(std::size_t hold, const SensorPlacement& s) const;
+  void nudge(std::size_t hold, const SensorPlacement& s, double measured_gauge, double dt);
+  void add_alert_rules();
+
+  PredictorDef def_;
+  std::vector<HoldRuntime> holds_;
+  std::vector<HoldNowcast> nowcast_;
+  Assessment assessment_;
+  ForecastResult forecast_;
+  double last_forecast_start_ = -1e300;
+  AlertManager alerts_;
+  ImuGuard imu_guard_;
+  RollIdentifier roll_id_;
+  ImuKnot prev_, last_;
+  int knots_ = 0;
+  double time_ = 0;
+  double last_pressure_time_ = 0;
+  double mean_cargo_moment_ = 0;  ///< running mean of the total moment (forecast reference)
+  // Alert rule indices.
+  std::vector<int> rule_onset_, rule_liquefied_, rule_forecast_;
+  int rule_heel_ = -1, rule_residual_ = -1, rule_is_code_ = -1, rule_heel_forecast_ = -1;
+  std::vector<int> rule_sensor_lost_;
+};
+
+}  // namespace holdwatch::predictor

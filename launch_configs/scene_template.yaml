@@ -82,6 +82,55 @@ motion:
   time_series:                # sampled motion added to the above
     file: example_motion.csv  # CSV relative to the scene file, header t_s,sway_m,heave_m,roll_rad
 
+# Hull roll (physics.md 4, scene/ship_schema.cpp). prescribed: the hold follows `motion:`.
+# dynamic: the hull rolls in the waves, two-way coupled with one cargo model per hold (motion must
+# then be none); the ship data describe the LOADED ship, the cargo included as a rigid body.
+hull:
+  type: prescribed            # prescribed | dynamic
+  # ship: custom              # custom (the keys below) | supramax_s1 (sim_core/hull/supramax.cpp)
+  # displacement_kg: 15.0     # Delta [kg], required for custom
+  # gm_m: 0.073               # GM0 [m]; give two of gm_m, roll_inertia_kg_m2 and
+  # roll_inertia_kg_m2: 0.236 #   I44 + A44 of the loaded ship [kg m^2]
+  # natural_frequency_rad_s: 6.75  # w_n [rad/s] (or roll_period_s [s]); all three must agree to 1 %
+  # roll_period_s: 0.93       # T_r [s], instead of natural_frequency_rad_s
+  # added_inertia_ratio: 0    # A44 / I44 [-], >= 0; default 0
+  # damping_ratio: 0.05       # linear roll damping ratio zeta [-], >= 0; default 0.05
+  # quadratic_damping_ratio: 0  # B2 / (I44 + A44) [1/rad], >= 0; default 0
+  # cog_offset_y_m: 0         # transverse CoG offset of the loaded ship, port positive [m]
+  # gz:                       # righting arm of the loaded condition
+  #   type: wall_sided        # wall_sided | table
+  #   bm_m: 0.15              # BM [m], required for wall_sided: GZ = sin(phi) (GM + BM tan^2 / 2)
+  #   cap_angle_deg: 40       # tan^2 held beyond this heel (deck edge / bilge) [deg], (0, 90)
+  #   heel_deg: [0, 10, 20, 30, 40]          # table: heel angles [deg], ascending in [0, 180]
+  #   gz_m: [0, 0.05, 0.11, 0.14, 0.12]      # table: GZ at those angles [m]
+  # wave_slope_coefficient: 1.0   # kappa_eff [-], 0..1; default 1 (supramax_s1: its data)
+  # flooding_angle_deg: 180   # down-flooding angle [deg] (IS Code, residual area); 180 = none
+  # deck_edge_angle_deg: 180  # deck-edge immersion [deg] (Grain Code heel limit); 180 = none
+  # initial_roll_deg: 0       # phi(0) [deg], -90..90
+  # initial_roll_rate_deg_s: 0  # phi'(0) [deg/s]
+  # coupling_interval_s: 0    # hull-cargo exchange h [s]; 0 = automatic, min(T_r / 200, t_c);
+  #                           #   above the cargo contact duration t_c it is refused
+  # holds:                    # one cargo model (a copy of `cargo:`) per entry; required for
+  #                           #   custom, default the data set's holds for supramax_s1
+  #   - name: hold1           # column prefix in timeseries.csv; default hold<k>
+  #     length_m: 25.6        # length of one hold [m] (section moments x length / thickness)
+  #     count: 1              # identical holds this model stands for, 1..100
+  #     moisture_content: 0.37  # replaces cargo.layers by one layer at this MC [-]
+  #     seed: 11              # fill seed of this hold, default cargo.fill.seed
+
+# Waves (physics.md 3), long-crested beam seas from starboard; need a dynamic hull.
+waves:
+  type: none                  # none | regular | jonswap
+  # depth_m: 0                # water depth [m]; 0 = deep water
+  # amplitude_m: 0.02         # regular: a [m], required
+  # frequency_rad_s: 6.75     # regular: w [rad/s], required
+  # phase_rad: 0              # regular: phase at t = 0 [rad]
+  # significant_height_m: 5.0 # jonswap: Hs [m], required
+  # peak_period_s: 11.0       # jonswap: Tp [s], required
+  # gamma: 3.3                # jonswap: peak enhancement, 1..10
+  # seed: 1                   # jonswap: seed of phases and frequency jitter
+  # components: 300           # jonswap: number of components, 1..100000
+
 time:
   duration_s: 2               # simulated time after settling [s]
   dt_s: 1.0e-4                # time step [s]; leave out for the automatic step. A step above the

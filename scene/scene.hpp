@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim_core/coupled/ship_cargo.hpp"
 #include "sim_core/dem/cargo_scene.hpp"
 
 namespace holdwatch::scene {
@@ -17,14 +18,32 @@ struct OutputsDef {
   bool snapshots = true;  ///< write particle snapshots when time.snapshot_interval_s > 0
 };
 
+/// The `hull:` component (scene/ship_schema.cpp). prescribed: the hold follows `motion:`;
+/// dynamic: the hull rolls, two-way coupled with one cargo model per entry of `holds`.
+struct HullComponent {
+  enum class Type { kPrescribed, kDynamic };
+  Type type = Type::kPrescribed;
+  std::string ship_name;               ///< "custom" or the data set (e.g. "supramax_s1")
+  coupled::ShipDef ship;               ///< the loaded ship (dynamic)
+  std::vector<coupled::HoldDef> holds; ///< one cargo model each, from `cargo:` and the hold's keys
+  double roll_period = 0.0;            ///< natural roll period of the loaded ship [s]
+};
+
 struct Scene {
   std::string file;         ///< path it was loaded from
   std::string name;
   std::string description;
   std::optional<dem::CargoSceneDef> cargo;  ///< the cargo DEM component
+  std::optional<HullComponent> hull;        ///< the hull component
+  std::optional<coupled::WavesDef> waves;   ///< the waves component (needs a dynamic hull)
   OutputsDef outputs;
   std::set<std::string> keys_read;  ///< every key path the loader looked at
 };
+
+class YamlReader;
+/// Reads the `hull:` and `waves:` components into `scene` (after its cargo); a component the file
+/// does not name stays empty. Throws SceneError with the key path (scene/ship_schema.cpp).
+void read_ship_components(YamlReader& root, Scene& scene);
 
 /// One "--set a.b.c=value" override.
 struct Override {

@@ -283,6 +283,7 @@ Scene read_scene(YAML::Node root_node, const std::string& file, const std::vecto
       if (root.has(k)) root.fail(k, "needs a cargo component (the scene has no 'cargo' key)");
     }
   }
+  read_ship_components(root, scene);
   YamlReader out = root.map("outputs");
   scene.outputs.plot = out.boolean("plot", true);
   scene.outputs.snapshots = out.boolean("snapshots", true);

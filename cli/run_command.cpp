@@ -7,6 +7,7 @@
 #include "cli/cargo_run.hpp"
 #include "cli/commands.hpp"
 #include "cli/plot.hpp"
+#include "cli/ship_run.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_error.hpp"
 
@@ -83,6 +84,7 @@ int run_command(const Args& args) {
   try {
     const ParsedArgs p = parse(args, true);
     const scene::Scene s = scene::load_scene(p.scene, p.overrides);
+    if (has_dynamic_hull(s)) return run_ship_command(s, p.out, p.quiet);
     if (!s.cargo) throw std::invalid_argument(p.scene + ": the scene has no cargo component to run");
     namespace fs = std::filesystem;
     fs::create_directories(p.out);

@@ -13,7 +13,7 @@ void usage(std::ostream& out) {
          "  run <scene.yaml> [--out DIR] [--set key.path=value]...  run a scene, write\n"
          "        DIR/timeseries.csv, DIR/plot.png and DIR/snapshots/\n"
          "  validate <scene.yaml> [--set key.path=value]...         check a scene without running\n"
-         "  report v1|v2|v3 [--out DIR] [--duration S]              validation reports (CSV + plot)\n";
+         "  report v1|v2|v3|v6 [--out DIR] [--duration S]           validation reports (CSV + plot)\n";
 }
 
 }  // namespace

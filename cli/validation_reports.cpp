@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "cli/plot.hpp"
+#include "cli/v6_report.hpp"
 #include "scene/scene.hpp"
 #include "sim_core/common/constants.hpp"
 #include "sim_core/liquefaction/friction_laws.hpp"
@@ -185,7 +186,7 @@ std::vector<V3Row> v3_report(const std::string& dir, const std::vector<double>& 
 
 int report_command(const std::vector<std::string>& args) {
   try {
-    if (args.empty()) throw std::invalid_argument("usage: holdwatch report v1|v2|v3 [--out DIR] [--duration S]");
+    if (args.empty()) throw std::invalid_argument("usage: holdwatch report v1|v2|v3|v6 [--out DIR] [--duration S]");
     const std::string which = args[0];
     std::string out_dir = "reports";
     double duration = -1;
@@ -196,6 +197,7 @@ int report_command(const std::vector<std::string>& args) {
       else if (args[i] == "--scenes" && i + 1 < args.size()) scenes = args[++i];
       else throw std::invalid_argument("unknown option " + args[i]);
     }
+    if (which == "v6") return v6_report_command(out_dir, duration, scenes);
     namespace fs = std::filesystem;
     const fs::path dir = fs::path(out_dir) / which;
     fs::create_directories(dir);
@@ -263,7 +265,7 @@ int report_command(const std::vector<std::string>& args) {
       plot_csv_panels((dir / "v3_table.csv").string(), (dir / "v3_repose.png").string(),
                       "V3: angle of repose", {{"repose angle vs MC", "deg", {"repose_angle_deg"}}});
     } else {
-      throw std::invalid_argument("unknown report '" + which + "' (v1, v2 or v3)");
+      throw std::invalid_argument("unknown report '" + which + "' (v1, v2, v3 or v6)");
     }
     std::printf("wrote %s\n", dir.string().c_str());
     return 0;

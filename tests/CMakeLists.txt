@@ -4,6 +4,10 @@ include(GoogleTest)
 
 function(holdwatch_test_binary name folder)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  if(HOLDWATCH_SANITIZE)
+    # The allocation counter replaces operator new, which AddressSanitizer owns.
+    list(FILTER srcs EXCLUDE REGEX "no_allocation_test\\.cpp$")
+  endif()
   if(NOT srcs)
     return()
   endif()

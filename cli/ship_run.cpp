@@ -83,6 +83,8 @@ std::vector<std::string> ship_time_series_columns(const std::vector<std::string>
     c.push_back(h + "_cog_y_m");
     c.push_back(h + "_cog_z_m");
     c.push_back(h + "_moment_nm");
+    c.push_back(h + "_liquefied_fraction");
+    c.push_back(h + "_mean_saturation");
   }
   return c;
 }
@@ -102,7 +104,8 @@ void write_ship_time_series_csv(const std::string& path, const ShipRunResult& r)
                   o.is_code.all_pass ? 1 : 0, o.capsized ? 1 : 0);
     out << buf;
     for (const coupled::HoldObservation& h : o.holds) {
-      std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g", h.cog.y, h.cog.z, h.moment);
+      std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.6g,%.6g", h.cog.y, h.cog.z, h.moment,
+                    h.liquefied_fraction, h.mean_saturation);
       out << buf;
     }
     out << "\n";
@@ -121,12 +124,15 @@ int run_ship_command(const scene::Scene& s, const std::string& out_dir, bool qui
   write_ship_time_series_csv(csv, r);
   if (s.outputs.plot) {
     std::vector<std::string> cogs;
+    std::vector<std::string> liquefied;
     for (const std::string& h : r.hold_names) cogs.push_back(h + "_cog_y_m");
+    for (const std::string& h : r.hold_names) liquefied.push_back(h + "_liquefied_fraction");
     plot_csv_panels(csv, (fs::path(out_dir) / "plot.png").string(), s.name,
                     {{"hull roll", "rad, rad/s", {"roll_rad", "roll_rate_rad_s", "static_heel_rad"}},
                      {"wave elevation at the hull", "m", {"wave_elevation_m"}},
                      {"moments on the hull", "N m", {"wave_moment_nm", "cargo_moment_nm"}},
                      {"cargo centre of gravity y per hold (hold frame)", "m", cogs},
+                     {"liquefied fraction per hold", "-", liquefied},
                      {"heeling arms", "m", {"dynamic_heeling_arm_m", "shift_heeling_arm_m"}},
                      {"criteria (1 = pass) and capsize", "-", {"grain_code_pass", "is_code_pass", "capsized"}}});
   }

@@ -151,6 +151,9 @@ HullComponent read_hull(YamlReader r, const Scene& scene) {
   h.ship.initial_roll_rate = r.number("initial_roll_rate_deg_s", 0.0) * kDeg;
   h.ship.coupling_interval = r.number("coupling_interval_s", 0.0, Range::non_negative());
   read_holds(r, h, *scene.cargo, default_lengths);
+  // Every hold's cargo carries the scene's liquefaction model (its initial saturation follows
+  // the hold's own moisture unless the model fixes one).
+  for (coupled::HoldDef& d : h.holds) d.liquefaction = scene.liquefaction;
   r.finish();
   // The cargo must be lighter than the ship that floats it.
   double cargo_mass = 0.0;

@@ -190,6 +190,7 @@ ShipCargoSimulation::ShipCargoSimulation(const ShipDef& ship, const WavesDef& wa
     scene.motion = dem::PrescribedMotion{};
     h.model = std::make_unique<dem::CargoModel>(scene);
     h.model->use_external_kinematics(true);
+    if (h.def.liquefaction) liquefaction::attach_liquefaction(*h.model, *h.def.liquefaction);
     h.scale = h.def.length * h.def.count / scene.thickness;
     const SectionCargo sc = section_cargo(*h.model);
     h.settled_cog = sc.cog;
@@ -366,6 +367,11 @@ void ShipCargoSimulation::observe(ShipObservation& o) const {
     ho.cog_shift = c.centre_of_gravity - h.settled_cog;
     ho.moment = h.moment;
     ho.kinetic_energy = c.kinetic_energy;
+    if (const auto* liq = liquefaction::liquefaction_of(*h.model)) {
+      const liquefaction::LiquefactionSummary ls = liq->summary();
+      ho.liquefied_fraction = ls.liquefied_fraction;
+      ho.mean_saturation = ls.mean_saturation;
+    }
     ho.finite = c.finite;
   }
   shift_arms(o.shift_arm_transverse, o.shift_arm_vertical);

@@ -55,11 +55,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim_core/common/constants.hpp"
 #include "sim_core/dem/cargo_model.hpp"
+#include "sim_core/liquefaction/cargo_liquefaction.hpp"
 #include "sim_core/hull/rigid_cargo.hpp"
 #include "sim_core/hull/roll_model.hpp"
 #include "sim_core/stability/criteria.hpp"
@@ -98,6 +100,8 @@ struct HoldDef {
   dem::CargoSceneDef cargo;  ///< section model (its motion and time.dt are not used)
   double length = 1.0;       ///< length of one hold [m]
   int count = 1;             ///< identical holds this model stands for
+  /// The liquefaction model of this hold's cargo; empty = dry cargo (nothing built).
+  std::optional<liquefaction::CargoLiquefactionDef> liquefaction;
 };
 
 /// Linear stability of the staggered step (see the header note).
@@ -128,6 +132,8 @@ struct HoldObservation {
   dem::Vec2 cog_shift;        ///< minus its settled value [m]
   double moment = 0.0;        ///< its ship-scale share of the last exchanged moment [N m]
   double kinetic_energy = 0;  ///< section value [J]
+  double liquefied_fraction = 0;  ///< liquefied mass / cargo mass [-] (0 for a dry cargo)
+  double mean_saturation = 0;     ///< [-]
   bool finite = true;
 };
 

@@ -11,6 +11,7 @@
 #include "sim_core/coupled/ship_cargo.hpp"
 #include "sim_core/dem/cargo_scene.hpp"
 #include "sim_core/liquefaction/cargo_liquefaction.hpp"
+#include "sim_core/predictor/predictor.hpp"
 
 namespace holdwatch::scene {
 
@@ -41,6 +42,9 @@ struct Scene {
   std::optional<liquefaction::CargoLiquefactionDef> liquefaction;
   std::optional<HullComponent> hull;        ///< the hull component
   std::optional<coupled::WavesDef> waves;   ///< the waves component (needs a dynamic hull)
+  /// The predictor component (scene/predictor_schema.cpp): monitored holds, reduced model,
+  /// assimilation, forecast and alert thresholds. Needs a dynamic hull (the ship's stability).
+  std::optional<predictor::PredictorDef> predictor;
   OutputsDef outputs;
   std::set<std::string> keys_read;  ///< every key path the loader looked at
 };
@@ -53,6 +57,8 @@ std::optional<liquefaction::CargoLiquefactionDef> read_liquefaction(
 /// Reads the `hull:` and `waves:` components into `scene` (after its cargo); a component the file
 /// does not name stays empty. Throws SceneError with the key path (scene/ship_schema.cpp).
 void read_ship_components(YamlReader& root, Scene& scene);
+/// Reads the `predictor:` component into `scene` (after the ship components).
+void read_predictor(YamlReader& root, Scene& scene);
 
 /// One "--set a.b.c=value" override.
 struct Override {

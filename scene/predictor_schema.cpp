@@ -1,0 +1,138 @@
+// The `predictor:` scene component: which holds the predictor monitors, its reduced cargo model,
+// the installed pore-pressure sensors it assimilates, its forecast and its alert thresholds.
+//
+// Reduced model (coarse graining). The predictor's model of a hold keeps the hold section, the
+// particle density, the cargo mass per metre, the contact modulus E* (so k_n = t E* and the
+// overlap under the bed's weight stay the same), the damping ratios, the friction laws and every
+// intensive liquefaction parameter; only the particle count falls, and the radius grows as
+// r_reduced = r sqrt(count / count_reduced) so that the mass is kept. The contact duration and the
+// stable step grow with sqrt(mass) ~ r, which is where the speed comes from; the error this costs
+// is what `holdwatch bench error` reports.
+#include <cmath>
+
+#include "scene/scene.hpp"
+#include "scene/yaml_reader.hpp"
+#include "sim_core/common/constants.hpp"
+
+namespace holdwatch::scene {
+
+void read_predictor(YamlReader& root, Scene& scene) {
+  if (!root.has("predictor")) return;
+  YamlReader r = root.map("predictor");
+  if (!scene.hull || scene.hull->type != HullComponent::Type::kDynamic || !scene.cargo) {
+    r.fail("", "needs a dynamic hull with cargo (hull.type: dynamic): the predictor assesses that ship");
+  }
+  const HullComponent& hull = *scene.hull;
+  predictor::PredictorDef def;
+  constexpr double kDeg = kPi / 180.0;
+
+  // Monitored holds: numbers 1..N into hull.holds; default every hold.
+  std::vector<double> numbers = r.number_list("holds", Range::closed(1, static_cast<double>(hull.holds.size())));
+  if (numbers.empty()) {
+    for (std::size_t i = 0; i < hull.holds.size(); ++i) numbers.push_back(static_cast<double>(i + 1));
+  }
+
+  YamlReader mr = r.map("model");
+  const int count = static_cast<int>(mr.integer("particle_count", 64, 4, 100000));
+  const double settle = mr.number("settle_time_s", scene.cargo->fill.settle_time, Range::non_negative());
+  const int interval = static_cast<int>(mr.integer("liquefaction_interval_steps", 5, 1, 1000));
+  const auto dt = mr.optional_number("dt_s", Range::positive());
+  mr.finish();
+
+  std::vector<predictor::SensorPlacement> placements;
+  std::vector<int> placement_holds;
+  for (YamlReader sr : r.map_list("pressure_sensors")) {
+    predictor::SensorPlacement p;
+    placement_holds.push_back(static_cast<int>(sr.integer("hold", 1, 1, static_cast<long>(hull.holds.size()))));
+    p.index = static_cast<int>(sr.integer("index", 0, 0, 99));
+    p.y = sr.required_number("y_m");
+    p.z = sr.required_number("z_m");
+    p.radius = sr.number("radius_m", 1.5, Range::positive());
+    sr.finish();
+    placements.push_back(p);
+  }
+
+  for (double number : numbers) {
+    const int k = static_cast<int>(std::lround(number));
+    const coupled::HoldDef& hd = hull.holds[static_cast<std::size_t>(k - 1)];
+    predictor::MonitoredHoldDef h;
+    h.hold = k;
+    h.model = hd.cargo;
+    const double scale = std::sqrt(static_cast<double>(hd.cargo.particles.count) / count);
+    h.model.particles.count = count;
+    h.model.particles.radius_min *= scale;
+    h.model.particles.radius_max *= scale;
+    h.model.fill.settle_time = settle;
+    h.model.time.dt.reset();
+    if (dt) h.model.time.dt = *dt;
+    h.with_liquefaction = scene.liquefaction.has_value();
+    if (h.with_liquefaction) {
+      h.liquefaction = *scene.liquefaction;
+      h.liquefaction.update_interval_steps = interval;
+    }
+    h.hold_length = hd.length * hd.count;
+    for (std::size_t i = 0; i < placements.size(); ++i) {
+      if (placement_holds[i] == k) h.sensors.push_back(placements[i]);
+    }
+    const dem::TimeStepLimits l = dem::time_step_limits(h.model.contact, h.model.particles, h.model.thickness,
+                                                        h.model.time.auto_dt_fraction);
+    if (dt && *dt > l.stable_limit) {
+      throw SceneError(r.file(), "predictor.model.dt_s",
+                       "exceeds the stability limit " + std::to_string(l.stable_limit) + " s of the reduced model");
+    }
+    def.holds.push_back(h);
+  }
+
+  def.ship.gz = hull.ship.gz;
+  def.ship.displacement = hull.ship.coefficients.displacement;
+  def.ship.roll_inertia = hull.ship.coefficients.roll_inertia + hull.ship.coefficients.added_inertia;
+  def.ship.flooding_angle = std::min(hull.ship.flooding_angle, kPi);
+  def.ship.deck_edge_angle = std::min(hull.ship.deck_edge_angle, kPi);
+  def.gravity = scene.cargo->gravity;
+
+  YamlReader ar = r.map("assimilation");
+  def.assimilation.enabled = ar.boolean("enabled", true);
+  def.assimilation.time_constant = ar.number("time_constant_s", 30.0, Range::positive());
+  def.assimilation.max_step = ar.number("max_saturation_step", 0.02, Range::open_closed(0.0, 0.5));
+  ar.finish();
+
+  YamlReader fr = r.map("forecast");
+  def.forecast.enabled = fr.boolean("enabled", true);
+  def.forecast.horizon = fr.number("horizon_s", 120.0, Range::positive());
+  def.forecast.period = fr.number("period_s", 30.0, Range::positive());
+  def.forecast.members = static_cast<int>(fr.integer("members", 8, 1, 256));
+  def.forecast.threads = static_cast<int>(fr.integer("threads", 2, 1, 64));
+  def.forecast.seed = static_cast<std::uint64_t>(fr.integer("seed", 1, 0, 2147483647L));
+  def.forecast.output_step = fr.number("output_step_s", 2.0, Range::positive());
+  fr.finish();
+
+  YamlReader rr = r.map("roll_identification");
+  def.roll_identification.order = static_cast<int>(rr.integer("order", 4, 2, 8));
+  def.roll_identification.step = rr.number("step_s", 0.25, Range::positive());
+  def.roll_identification.memory = rr.number("memory_s", 300.0, Range::positive());
+  def.roll_identification.min_history = rr.number("min_history_s", 60.0, Range::non_negative());
+  rr.finish();
+  if (def.roll_identification.memory <= def.roll_identification.step) {
+    throw SceneError(r.file(), "predictor.roll_identification.memory_s", "must exceed step_s");
+  }
+
+  YamlReader th = r.map("alerts");
+  def.alerts.onset_fraction = th.number("onset_fraction", 0.05, Range::open_closed(0.0, 1.0));
+  def.alerts.liquefied_fraction = th.number("liquefied_fraction", 0.5, Range::open_closed(0.0, 1.0));
+  def.alerts.forecast_probability = th.number("forecast_probability", 0.5, Range::open_closed(0.0, 1.0));
+  def.alerts.heel_forecast_probability = th.number("heel_forecast_probability", 0.3, Range::open_closed(0.0, 1.0));
+  def.alerts.heel_limit = th.number("heel_limit_deg", 12.0, Range::open_closed(0.0, 90.0)) * kDeg;
+  def.alerts.residual_area_min = th.number("residual_area_min_m_rad", 0.075, Range::positive());
+  def.alerts.min_on_time = th.number("min_on_time_s", 5.0, Range::non_negative());
+  def.alerts.min_off_time = th.number("min_off_time_s", 30.0, Range::non_negative());
+  def.alerts.escalation_time = th.number("escalation_time_s", 300.0, Range::non_negative());
+  th.finish();
+  def.forecast.liquefied_threshold = def.alerts.liquefied_fraction;
+  def.forecast.heel_threshold = def.alerts.heel_limit;
+  def.forecast.residual_area_threshold = def.alerts.residual_area_min;
+  def.use_accelerometer = r.boolean("use_accelerometer", true);
+  r.finish();
+  scene.predictor = def;
+}
+
+}  // namespace holdwatch::scene

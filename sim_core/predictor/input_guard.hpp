@@ -104,6 +104,11 @@ class PressureGuard {
  public:
   explicit PressureGuard(const PressureGuardDef& def = {}) : def_(def) {}
   GuardResult check(double stamp, double pressure, double now);
+  /// Readings are expected from time t on (the node started): a sensor that never reports is
+  /// lost after lost_after from then.
+  void expect_from(double t) {
+    if (first_seen_ < 0) first_seen_ = t;
+  }
   /// True while no valid reading came for lost_after (or none ever, after lost_after).
   bool lost(double now) const;
   bool stuck() const { return stuck_; }

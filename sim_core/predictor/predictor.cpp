@@ -142,6 +142,9 @@ GuardResult Predictor::on_imu(const ImuInput& s, double now) {
     prev_ = k;
     last_ = k;
     time_ = std::max(time_, k.t);
+    for (HoldRuntime& h : holds_) {
+      for (PressureGuard& g : h.guards) g.expect_from(now);
+    }
   } else {
     prev_ = last_;
     last_ = k;
@@ -288,7 +291,7 @@ void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double measure
   double s_mean = 0;
   int n = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (std::hypot(p.y[i] - s.y, p.z[i] - s.z) <= s.radius) {
+    if (!liq->liquefied()[i] && std::hypot(p.y[i] - s.y, p.z[i] - s.z) <= s.radius) {
       s_mean += liq->saturation()[i];
       ++n;
     }
@@ -304,6 +307,9 @@ void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double measure
                                def_.assimilation.max_step);
   const double sensors = static_cast<double>(std::max<std::size_t>(1, def_.holds[hold].sensors.size()));
   for (std::size_t i = 0; i < p.size(); ++i) {
+    // A liquefied particle has lost its grain structure; its pressure is the model's own excess
+    // pore pressure, not suction, so it is left alone (and keeps its liquefied state).
+    if (liq->liquefied()[i]) continue;
     const bool near = std::hypot(p.y[i] - s.y, p.z[i] - s.z) <= s.radius;
     // The cargo-wide share of this sensor's correction, plus the local remainder near it.
     const double share = near ? 1.0 : 1.0 / sensors;

@@ -1,0 +1,255 @@
+// The predictor core on the V4 container (model scale, fast): assimilation corrects a wrong
+// initial moisture, the forecast is well formed and deterministic, bad input is refused without
+// harm, a dry cargo raises nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim_core/common/random.hpp"
+#include "sim_core/liquefaction/cargo_liquefaction.hpp"
+#include "sim_core/predictor/predictor.hpp"
+#include "tests/support/dem_scenes.hpp"
+
+namespace holdwatch::predictor {
+namespace {
+
+constexpr double kAtm = 101325.0;
+
+PredictorDef v4_predictor(double initial_saturation, bool liquefaction = true) {
+  PredictorDef def;
+  MonitoredHoldDef h;
+  h.hold = 1;
+  h.model = testing::v4_scene();
+  h.model.motion = {};
+  h.liquefaction = testing::v4_liquefaction_def();
+  h.liquefaction.initial_saturation = initial_saturation;
+  h.with_liquefaction = liquefaction;
+  h.hold_length = 1.0;
+  h.sensors = {{0, -0.15, 0.05, 0.06}, {1, 0.15, 0.05, 0.06}};
+  def.holds = {h};
+  def.ship.gz = stability::GzCurve::wall_sided(0.05, 0.1);
+  def.ship.displacement = 2000;
+  def.ship.roll_inertia = 50;
+  def.roll_identification.step = 0.05;
+  def.roll_identification.memory = 20;
+  def.roll_identification.min_history = 5;
+  def.forecast.horizon = 4;
+  def.forecast.output_step = 1;
+  def.forecast.members = 4;
+  def.alerts.min_on_time = 0.5;
+  def.alerts.min_off_time = 2;
+  return def;
+}
+
+ImuInput imu_at(double t, const dem::HoldKinematics& k) {
+  ImuInput s;
+  s.stamp = t;
+  s.frame_id = "imu_link";
+  s.roll = k.roll;
+  s.roll_rate = k.roll_rate;
+  // Specific force R^T (a_O - g) at the roll axis.
+  const double c = std::cos(k.roll), sn = std::sin(k.roll);
+  const double fy = k.origin_acceleration.y, fz = k.origin_acceleration.z + 9.81;
+  s.accel_y = c * fy + sn * fz;
+  s.accel_z = -sn * fy + c * fz;
+  return s;
+}
+
+// Mean pore pressure of the truth's particles around a sensor.
+double truth_pressure(const dem::CargoModel& m, const SensorPlacement& s) {
+  const auto* liq = liquefaction::liquefaction_of(m);
+  const dem::ParticleArrays& p = m.particles();
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (std::hypot(p.y[i] - s.y, p.z[i] - s.z) <= s.radius) {
+      sum += liq->pore_pressure(i);
+      ++n;
+    }
+  }
+  return n ? sum / n : 0.0;
+}
+
+// Runs the V4 truth and a predictor side by side for `seconds`; returns the largest difference
+// of liquefied fraction over the last `tail` seconds.
+struct TwinRun {
+  double final_truth = 0, final_predicted = 0, worst_tail_error = 0, correction = 0;
+  double mean_error = 0;     ///< mean |liquefied fraction error| over the whole run [-]
+  double t50_truth = -1, t50_predicted = -1;  ///< time to 50 % liquefied [s]
+};
+TwinRun twin(double predictor_saturation, bool assimilate, double seconds, double tail) {
+  dem::CargoSceneDef truth_scene = testing::v4_scene();
+  truth_scene.fill.seed = 99;  // a different fill from the predictor's: the truth is not the model
+  dem::CargoModel truth(truth_scene);
+  liquefaction::attach_liquefaction(truth, testing::v4_liquefaction_def());
+  PredictorDef def = v4_predictor(predictor_saturation);
+  def.assimilation.enabled = assimilate;
+  def.assimilation.time_constant = 5;
+  def.forecast.enabled = false;
+  Predictor p(def);
+  TwinRun r;
+  long samples = 0;
+  const long per_imu = std::lround(0.01 / truth.dt());
+  long step = 0;
+  while (truth.time() < seconds) {
+    truth.step();
+    if (++step % per_imu) continue;
+    const double t = truth.time();
+    p.on_imu(imu_at(t, truth.kinematics()), t);
+    p.advance();
+    if (step % (per_imu * 25) == 0) {
+      for (const SensorPlacement& s : def.holds[0].sensors) {
+        p.on_pressure(1, s.index, t, kAtm + truth_pressure(truth, s), t);
+      }
+    }
+    const double lt = liquefaction::liquefaction_of(truth)->summary().liquefied_fraction;
+    const double lp = p.nowcast()[0].liquefied_fraction;
+    r.mean_error += std::abs(lt - lp);
+    ++samples;
+    if (r.t50_truth < 0 && lt >= 0.5) r.t50_truth = t;
+    if (r.t50_predicted < 0 && lp >= 0.5) r.t50_predicted = t;
+    if (t > seconds - tail) r.worst_tail_error = std::max(r.worst_tail_error, std::abs(lt - lp));
+  }
+  r.mean_error /= static_cast<double>(std::max(1L, samples));
+  r.final_truth = liquefaction::liquefaction_of(truth)->summary().liquefied_fraction;
+  r.final_predicted = p.nowcast()[0].liquefied_fraction;
+  r.correction = p.nowcast()[0].saturation_correction;
+  return r;
+}
+
+void report(const char* label, const TwinRun& blind, const TwinRun& nudged) {
+  std::printf("%s: t50 truth %.1f s, blind %.1f s, nudged %.1f s; mean |error| blind %.3f, nudged %.3f; "
+              "final truth %.3f blind %.3f nudged %.3f; saturation correction %+.3f\n",
+              label, nudged.t50_truth, blind.t50_predicted, nudged.t50_predicted, blind.mean_error,
+              nudged.mean_error, nudged.final_truth, blind.final_predicted, nudged.final_predicted,
+              nudged.correction);
+}
+
+TEST(Predictor, AssimilationCorrectsAMoistureThreePointsTooLow) {
+  // MC 0.47 instead of 0.50 at e = 1: S = 0.443 instead of 0.5. Without assimilation the
+  // predictor liquefies late; with it, it follows the truth.
+  const TwinRun blind = twin(0.443, false, 36, 4);
+  const TwinRun nudged = twin(0.443, true, 36, 4);
+  report("MC -3 points", blind, nudged);
+  EXPECT_GT(nudged.correction, 0.02) << "the estimate of the saturation error moves up";
+  EXPECT_LT(nudged.mean_error, blind.mean_error);
+  ASSERT_GT(nudged.t50_truth, 0);
+  ASSERT_GT(nudged.t50_predicted, 0);
+  EXPECT_LT(std::abs(nudged.t50_predicted - nudged.t50_truth), std::abs(blind.t50_predicted - blind.t50_truth) + 1e-9);
+  EXPECT_LT(nudged.worst_tail_error, 0.2);
+}
+
+TEST(Predictor, AssimilationCorrectsAMoistureThreePointsTooHigh) {
+  const TwinRun blind = twin(0.564, false, 36, 4);
+  const TwinRun nudged = twin(0.564, true, 36, 4);
+  report("MC +3 points", blind, nudged);
+  EXPECT_LT(nudged.correction, -0.02);
+  EXPECT_LT(nudged.mean_error, blind.mean_error);
+  EXPECT_LT(nudged.worst_tail_error, 0.2);
+}
+
+// A randomly rolling container (linear oscillator driven by noise) for the forecast tests.
+void feed_random_roll(Predictor& p, double seconds, double& t, Random& rng, double& phi, double& rate) {
+  const double wn = 2 * 3.14159265 * 0.8, zeta = 0.08, dt = 0.002;
+  const int per_sample = 5;
+  long k = 0;
+  const double t_end = t + seconds;
+  while (t < t_end) {
+    const double acc = 3.0 / std::sqrt(dt) * rng.normal() - 2 * zeta * wn * rate - wn * wn * phi;
+    rate += dt * acc;
+    phi += dt * rate;
+    t += dt;
+    if (++k % per_sample == 0) {
+      dem::HoldKinematics kin;
+      kin.roll = phi;
+      kin.roll_rate = rate;
+      p.on_imu(imu_at(t, kin), t);
+      p.advance();
+    }
+  }
+}
+
+TEST(Predictor, ForecastIsWellFormedDeterministicAndLeavesTheNowcastAlone) {
+  Predictor p(v4_predictor(0.5));
+  Random rng(3);
+  double t = 0, phi = 0, rate = 0;
+  feed_random_roll(p, 12, t, rng, phi, rate);
+  ASSERT_TRUE(p.roll_identifier().estimate().valid);
+  EXPECT_NEAR(p.roll_identifier().estimate().natural_frequency, 2 * 3.14159265 * 0.8, 1.0);
+  const std::uint64_t before = testing::state_hash(p.hold_model(0));
+  const ForecastResult a = p.forecast();
+  const ForecastResult b = p.forecast();
+  EXPECT_EQ(testing::state_hash(p.hold_model(0)), before) << "members run on copies";
+  ASSERT_TRUE(a.valid);
+  EXPECT_EQ(a.members, 4);
+  ASSERT_EQ(a.times.size(), 5u);
+  ASSERT_EQ(a.liquefied.size(), 1u);
+  for (std::size_t k = 0; k < a.times.size(); ++k) {
+    const Percentiles& q = a.liquefied[0][k];
+    EXPECT_LE(q.p10, q.p50);
+    EXPECT_LE(q.p50, q.p90);
+    EXPECT_EQ(q.p50, b.liquefied[0][k].p50) << "same seeds, same forecast";
+    EXPECT_EQ(a.heel[k].p50, b.heel[k].p50);
+    if (k > 0) {
+      EXPECT_GE(a.liquefied[0][k].p50, a.liquefied[0][k - 1].p50 - 1e-12);
+    }
+  }
+  for (const ThresholdCrossing& c : a.crossings) {
+    EXPECT_GE(c.probability, 0.0);
+    EXPECT_LE(c.probability, 1.0);
+  }
+  EXPECT_GT(a.wall_seconds, 0.0);
+}
+
+TEST(Predictor, BadInputIsRefusedAndTheStateStaysFinite) {
+  Predictor p(v4_predictor(0.5));
+  Random rng(5);
+  double t = 0, phi = 0, rate = 0;
+  feed_random_roll(p, 2, t, rng, phi, rate);
+  ImuInput bad;
+  bad.stamp = t + 0.01;
+  bad.frame_id = "imu_link";
+  bad.roll = std::nan("");
+  EXPECT_EQ(p.on_imu(bad, t).verdict, InputVerdict::kRejected);
+  bad.roll = 25.0;  // degrees sent as radians
+  EXPECT_EQ(p.on_imu(bad, t).issue, InputIssue::kImplausible);
+  EXPECT_EQ(p.on_pressure(1, 0, t, std::nan(""), t).verdict, InputVerdict::kRejected);
+  EXPECT_EQ(p.on_pressure(7, 0, t, kAtm, t).verdict, InputVerdict::kRejected) << "no such hold";
+  feed_random_roll(p, 1, t, rng, phi, rate);
+  p.assess(t);
+  const HoldNowcast& n = p.nowcast()[0];
+  EXPECT_TRUE(n.healthy);
+  EXPECT_TRUE(std::isfinite(n.liquefied_fraction));
+  EXPECT_TRUE(std::isfinite(p.assessment().heel));
+  const PredictorHealth h = p.health(t);
+  EXPECT_GE(h.imu_rejected, 2);
+  EXPECT_EQ(h.lost_sensors.size(), 0u);
+  // No pressure for longer than lost_after: both sensors lost, a caution each.
+  for (int k = 0; k < 12; ++k) {
+    feed_random_roll(p, 1, t, rng, phi, rate);
+    p.assess(t);
+  }
+  EXPECT_EQ(p.health(t).lost_sensors.size(), 2u);
+  int lost = 0;
+  for (const Alert& a : p.alerts().active()) lost += a.id == "sensor_lost";
+  EXPECT_EQ(lost, 2);
+}
+
+TEST(Predictor, DryCargoInCalmMotionRaisesNoLiquefactionAlert) {
+  Predictor p(v4_predictor(0.5, false));
+  Random rng(8);
+  double t = 0, phi = 0, rate = 0;
+  for (int k = 0; k < 10; ++k) {
+    feed_random_roll(p, 1, t, rng, phi, rate);
+    for (int s = 0; s < 2; ++s) p.on_pressure(1, s, t, kAtm - 20000, t);
+    p.assess(t);
+  }
+  for (const Alert& a : p.alerts().active()) {
+    EXPECT_NE(a.id.rfind("liquef", 0), 0u) << a.id << ": " << a.text;
+    EXPECT_NE(a.id, "cargo_liquefied");
+  }
+  EXPECT_EQ(p.nowcast()[0].liquefied_fraction, 0.0);
+}
+
+}  // namespace
+}  // namespace holdwatch::predictor

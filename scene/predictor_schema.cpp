@@ -37,6 +37,7 @@ void read_predictor(YamlReader& root, Scene& scene) {
   const double settle = mr.number("settle_time_s", scene.cargo->fill.settle_time, Range::non_negative());
   const int interval = static_cast<int>(mr.integer("liquefaction_interval_steps", 5, 1, 1000));
   const auto dt = mr.optional_number("dt_s", Range::positive());
+  const double dt_of_limit = mr.number("dt_of_stable_limit", 0.7, Range::open_closed(0.0, 1.0));
   mr.finish();
 
   std::vector<predictor::SensorPlacement> placements;
@@ -64,7 +65,10 @@ void read_predictor(YamlReader& root, Scene& scene) {
     h.model.particles.radius_max *= scale;
     h.model.fill.settle_time = settle;
     h.model.time.dt.reset();
-    if (dt) h.model.time.dt = *dt;
+    const dem::TimeStepLimits lim0 = dem::time_step_limits(h.model.contact, h.model.particles, h.model.thickness,
+                                                           h.model.time.auto_dt_fraction);
+    // Default step: a share of the stable limit (the error report measures what it costs).
+    h.model.time.dt = dt ? *dt : dt_of_limit * lim0.stable_limit;
     h.with_liquefaction = scene.liquefaction.has_value();
     if (h.with_liquefaction) {
       h.liquefaction = *scene.liquefaction;

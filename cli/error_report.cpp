@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "cli/plot.hpp"
+#include "cli/stability_sweep.hpp"
 #include "scene/scene.hpp"
 #include "sim_core/common/constants.hpp"
 #include "sim_core/hull/roll_model.hpp"
@@ -288,15 +289,30 @@ int forecast_command(const std::vector<std::string>& args) {
   return 0;
 }
 
+int stability_command(const std::vector<std::string>& args) {
+  const bool quick = !args.empty() && args[0] == "--quick";
+  const std::vector<SweepRow> rows = stability_sweep(quick);
+  int failed = 0;
+  std::printf("%-18s %-46s %-8s %7s  %s\n", "component", "case", "outcome", "wall_s", "detail");
+  for (const SweepRow& r : rows) {
+    std::printf("%-18s %-46s %-8s %7.2f  %s\n", r.component.c_str(), r.case_name.c_str(), r.outcome.c_str(),
+                r.seconds, r.detail.c_str());
+    failed += r.outcome == "failed";
+  }
+  std::printf("%zu cases: %d failed\n", rows.size(), failed);
+  return failed ? 2 : 0;
+}
+
 }  // namespace
 
 int bench_command(const std::vector<std::string>& args) {
   try {
-    if (args.empty()) throw std::invalid_argument("usage: holdwatch bench error|forecast [options]");
+    if (args.empty()) throw std::invalid_argument("usage: holdwatch bench error|forecast|stability [options]");
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (args[0] == "error") return error_command(rest);
     if (args[0] == "forecast") return forecast_command(rest);
-    throw std::invalid_argument("unknown benchmark '" + args[0] + "' (error, forecast)");
+    if (args[0] == "stability") return stability_command(rest);
+    throw std::invalid_argument("unknown benchmark '" + args[0] + "' (error, forecast, stability)");
   } catch (const std::exception& e) {
     std::cerr << "holdwatch bench: " << e.what() << "\n";
     return 1;

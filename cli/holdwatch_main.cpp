@@ -16,7 +16,8 @@ void usage(std::ostream& out) {
          "  validate <scene.yaml> [--set key.path=value]...         check a scene without running\n"
          "  report v1|v2|v3|v6 [--out DIR] [--duration S]           validation reports (CSV + plot)\n"
          "  bench error [--duration S] [--out DIR]                  error against run time, every fidelity level\n"
-         "  bench forecast [--history S]                            nowcast and forecast speed on S1\n";
+         "  bench forecast [--history S]                            nowcast and forecast speed on S1\n"
+         "  bench stability [--quick]                               stiff and extreme cases: stable / refused / failed\n";
 }
 
 }  // namespace

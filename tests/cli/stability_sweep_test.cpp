@@ -14,7 +14,9 @@ TEST(StabilitySweep, EveryCaseIsStableOrRefused) {
   for (const SweepRow& r : rows) {
     EXPECT_NE(r.outcome, "failed") << r.component << " / " << r.case_name << ": " << r.detail;
     refused += r.outcome == "refused";
-    if (r.outcome == "refused") EXPECT_FALSE(r.detail.empty());
+    if (r.outcome == "refused") {
+      EXPECT_FALSE(r.detail.empty());
+    }
   }
   EXPECT_EQ(refused, 3) << "unstable dt, too many particles, cargo heavier than the ship";
 }

@@ -172,6 +172,37 @@ waves:
   # seed: 1                   # jonswap: seed of phases and frequency jitter
   # components: 300           # jonswap: number of components, 1..100000
 
+# The liquefaction predictor (system.md "The predictor"); needs a dynamic hull (the ship whose
+# stability it assesses). Not named: no predictor is built.
+# predictor:
+#   holds: [1, 3]             # monitored hold numbers (1..), default every hold
+#   model:                    # the reduced cargo model of each monitored hold
+#     particle_count: 64      # disks per hold section, 4..100000; radius grows to keep the mass
+#     settle_time_s: 6.0      # settling of the reduced model [s], default cargo.fill.settle_time_s
+#     liquefaction_interval_steps: 5   # liquefaction update every k steps, 1..1000
+#     dt_of_stable_limit: 0.7 # time step as a share of the stable limit, (0, 1]
+#     dt_s: 0.005             # or an explicit time step [s] (refused above the stable limit)
+#   pressure_sensors:         # installed transducers the predictor assimilates
+#     - {hold: 3, index: 0, y_m: 0.0, z_m: -6.8, radius_m: 2.0}   # index j, position [m],
+#                             # particles within radius_m [m] are averaged (default 1.5)
+#   assimilation: {enabled: true, time_constant_s: 30, max_saturation_step: 0.02}
+#                             # nudging relaxation time [s]; largest saturation change per reading
+#   forecast: {enabled: true, horizon_s: 120, period_s: 30, members: 8, threads: 2, seed: 1,
+#              output_step_s: 2.0}   # horizon, time between forecasts, sampling [s]; ensemble size
+#   roll_identification: {order: 4, step_s: 0.25, memory_s: 300, min_history_s: 60}
+#                             # AR order 2..8, resampling step, RLS memory, history before trust [s]
+#   alerts:
+#     onset_fraction: 0.05          # caution: liquefied fraction [-]
+#     liquefied_fraction: 0.5       # warning: liquefied fraction [-]
+#     forecast_probability: 0.5     # warning: P(liquefied within the horizon) [-]
+#     heel_forecast_probability: 0.3  # warning: P(heel beyond the limit within the horizon) [-]
+#     heel_limit_deg: 12            # alarm: static heel from the cargo shift [deg]
+#     residual_area_min_m_rad: 0.075  # alarm: residual area [m rad]
+#     min_on_time_s: 5              # a condition must hold this long to raise [s]
+#     min_off_time_s: 30            # and be clear this long to clear [s]
+#     escalation_time_s: 300        # unacknowledged warning -> alarm [s]
+#   use_accelerometer: true   # drive the model with the IMU's specific force (sway, heave)
+
 time:
   duration_s: 2               # simulated time after settling [s]
   dt_s: 1.0e-4                # time step [s]; leave out for the automatic step. A step above the

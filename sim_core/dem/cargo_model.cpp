@@ -39,6 +39,18 @@ inline bool closest_point(const WallFeature& f, double py, double pz, double& cy
   return true;
 }
 
+// Copies each entry's history from the old sorted list of the same particle where the partner
+// (particle j or wall feature f) is the same; a new entry starts with no history.
+void carry_history(const int* partner, ContactHistory* hist, int begin, int end, const int* old_partner,
+                   const ContactHistory* old_hist, int old_begin, int old_end) {
+  int old_k = old_begin;
+  for (int k = begin; k < end; ++k) {
+    const int j = partner[k];
+    while (old_k < old_end && old_partner[old_k] < j) ++old_k;
+    hist[k] = (old_k < old_end && old_partner[old_k] == j) ? old_hist[old_k] : ContactHistory{};
+  }
+}
+
 }  // namespace
 
 void ParticleArrays::resize(std::size_t n, bool with_stress) {
@@ -289,20 +301,23 @@ void CargoModel::rebuild_neighbours() {
           if (j <= static_cast<int>(i)) continue;
           const double ddy = p_.y[j] - yi, ddz = p_.z[j] - zi;
           const double cut = ri + p_.radius[j] + skin_;
-          if (ddy * ddy + ddz * ddz < cut * cut && count < capacity) pair_j_[count++] = j;
+          if (ddy * ddy + ddz * ddz < cut * cut) {
+            if (count < capacity) {
+              pair_j_[count++] = j;
+            } else {
+              ++list_overflows_;
+            }
+          }
         }
       }
     }
     // Sorted by j so that the next rebuild can merge.
     std::sort(pair_j_.begin() + pair_start_[i], pair_j_.begin() + static_cast<long>(count));
-    // Carry history over from the old list of i.
-    int old_k = have_old ? pair_start_old_[i] : 0;
-    const int old_end = have_old ? pair_start_old_[i + 1] : 0;
-    for (std::size_t k = pair_start_[i]; k < count; ++k) {
-      const int j = pair_j_[k];
-      while (old_k < old_end && pair_j_old_[old_k] < j) ++old_k;
-      pair_hist_[k] = (old_k < old_end && pair_j_old_[old_k] == j) ? pair_hist_old_[old_k]
-                                                                   : ContactHistory{};
+    if (have_old) {
+      carry_history(pair_j_.data(), pair_hist_.data(), pair_start_[i], static_cast<int>(count), pair_j_old_.data(),
+                    pair_hist_old_.data(), pair_start_old_[i], pair_start_old_[i + 1]);
+    } else {
+      std::fill(pair_hist_.begin() + pair_start_[i], pair_hist_.begin() + static_cast<long>(count), ContactHistory{});
     }
   }
   pair_start_[n] = static_cast<int>(count);
@@ -329,15 +344,19 @@ void CargoModel::rebuild_neighbours() {
         const double dz = p_.z[i] - (w.a.z + sc * w.tangent.z);
         near = dy * dy + dz * dz < cut * cut;
       }
-      if (near && wcount < wall_capacity) wall_k_[wcount++] = f;
+      if (near) {
+        if (wcount < wall_capacity) {
+          wall_k_[wcount++] = f;
+        } else {
+          ++list_overflows_;
+        }
+      }
     }
-    int old_k = have_old ? wall_start_old_[i] : 0;
-    const int old_end = have_old ? wall_start_old_[i + 1] : 0;
-    for (std::size_t k = wall_start_[i]; k < wcount; ++k) {
-      const int f = wall_k_[k];
-      while (old_k < old_end && wall_k_old_[old_k] < f) ++old_k;
-      wall_hist_[k] = (old_k < old_end && wall_k_old_[old_k] == f) ? wall_hist_old_[old_k]
-                                                                   : ContactHistory{};
+    if (have_old) {
+      carry_history(wall_k_.data(), wall_hist_.data(), wall_start_[i], static_cast<int>(wcount), wall_k_old_.data(),
+                    wall_hist_old_.data(), wall_start_old_[i], wall_start_old_[i + 1]);
+    } else {
+      std::fill(wall_hist_.begin() + wall_start_[i], wall_hist_.begin() + static_cast<long>(wcount), ContactHistory{});
     }
   }
   wall_start_[n] = static_cast<int>(wcount);
@@ -816,7 +835,9 @@ CargoObservables CargoModel::observe() const {
   o.contact_count = active_contacts_;
   o.max_overlap = max_overlap_;
   o.particles_outside = outside;
-  o.finite = finite && std::isfinite(ke) && std::isfinite(o.wall_moment);
+  o.list_overflows = list_overflows_;
+  // A list that overflowed would have dropped contacts: the state is not to be trusted.
+  o.finite = finite && std::isfinite(ke) && std::isfinite(o.wall_moment) && list_overflows_ == 0;
   return o;
 }
 

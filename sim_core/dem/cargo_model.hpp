@@ -64,6 +64,8 @@ struct CargoObservables {
   int contact_count = 0;           ///< active particle-particle + particle-wall contacts
   double max_overlap = 0;          ///< largest overlap / diameter of the smaller disk [-]
   int particles_outside = 0;       ///< disks whose centre left the hold polygon
+  long list_overflows = 0;         ///< neighbour entries that did not fit the list (then finite
+                                   ///< is false: contacts would be missing)
   bool finite = true;              ///< false when any state value became NaN or inf
 };
 
@@ -238,6 +240,7 @@ class CargoModel {
   std::vector<ContactHistory> wall_hist_old_;
   std::size_t wall_count_ = 0;
   long rebuilds_ = 0;
+  long list_overflows_ = 0;
   bool force_rebuild_ = true;
 
   // Cell grid over the hold's bounding box.

@@ -51,3 +51,8 @@ add_test(NAME msgs_consistency COMMAND /usr/bin/python3 ${consistency} ${PROJECT
 add_test(NAME msgs_consistency_detects_mismatches
          COMMAND /usr/bin/python3 ${consistency} --self-test ${PROJECT_SOURCE_DIR}/msgs)
 set_tests_properties(msgs_consistency msgs_consistency_detects_mismatches PROPERTIES LABELS nodes)
+
+# Bridge alert integration (IEC 61162-1/-450 sentences, Signal K): tests/nodes/bridge/.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bridge/CMakeLists.txt)
+  add_subdirectory(bridge)
+endif()

@@ -1,0 +1,187 @@
+#include "nodes/bridge/websocket_client.hpp"
+
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <random>
+
+#include "nodes/bridge/http_client.hpp"
+
+namespace holdwatch::bridge {
+
+namespace {
+std::string base64(const unsigned char* data, std::size_t n) {
+  static const char* tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < n; i += 3) {
+    const unsigned v = (data[i] << 16u) | ((i + 1 < n ? data[i + 1] : 0u) << 8u) | (i + 2 < n ? data[i + 2] : 0u);
+    out += tbl[(v >> 18) & 63];
+    out += tbl[(v >> 12) & 63];
+    out += i + 1 < n ? tbl[(v >> 6) & 63] : '=';
+    out += i + 2 < n ? tbl[v & 63] : '=';
+  }
+  return out;
+}
+}  // namespace
+
+WebSocketClient::~WebSocketClient() { close(); }
+
+void WebSocketClient::close() {
+  if (fd_ >= 0) {
+    send_frame(0x8, {});
+    ::close(fd_);
+    fd_ = -1;
+  }
+}
+
+bool WebSocketClient::connect(const std::string& host, int port, const std::string& target,
+                              std::chrono::milliseconds timeout) {
+  close();
+  buffer_.clear();
+  fd_ = tcp_connect(host, port, timeout);
+  if (fd_ < 0) {
+    error_ = "connect " + host + ":" + std::to_string(port) + ": " + std::strerror(errno);
+    return false;
+  }
+  std::random_device rd;
+  rng_ = rd();
+  unsigned char key[16];
+  for (auto& k : key) k = static_cast<unsigned char>(rd());
+  const std::string req = "GET " + target + " HTTP/1.1\r\nHost: " + host + ":" + std::to_string(port) +
+                          "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: " +
+                          base64(key, sizeof key) + "\r\nSec-WebSocket-Version: 13\r\n\r\n";
+  if (send(fd_, req.data(), req.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(req.size())) {
+    error_ = "handshake send failed";
+    ::close(fd_);
+    fd_ = -1;
+    return false;
+  }
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::size_t head_end = std::string::npos;
+  while ((head_end = buffer_.find("\r\n\r\n")) == std::string::npos) {
+    std::string ignored;
+    // Ask for one byte more than we have: read_exact then receives whatever arrived.
+    const std::size_t have = buffer_.size();
+    if (!read_exact(have + 1, &ignored, deadline)) {
+      error_ = "no handshake response";
+      ::close(fd_);
+      fd_ = -1;
+      return false;
+    }
+    buffer_.insert(0, ignored);  // read_exact consumed it; keep it in the buffer
+  }
+  const std::string head = buffer_.substr(0, head_end);
+  buffer_.erase(0, head_end + 4);
+  if (head.compare(0, 12, "HTTP/1.1 101") != 0) {
+    error_ = "upgrade refused: " + head.substr(0, head.find("\r\n"));
+    ::close(fd_);
+    fd_ = -1;
+    return false;
+  }
+  return true;
+}
+
+bool WebSocketClient::read_exact(std::size_t n, std::string* out, std::chrono::steady_clock::time_point deadline) {
+  while (buffer_.size() < n) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    pollfd p{fd_, POLLIN, 0};
+    if (poll(&p, 1, static_cast<int>(left.count())) <= 0) return false;
+    char buf[8192];
+    const ssize_t got = recv(fd_, buf, sizeof buf, 0);
+    if (got <= 0) return false;
+    buffer_.append(buf, static_cast<std::size_t>(got));
+  }
+  *out = buffer_.substr(0, n);
+  buffer_.erase(0, n);
+  return true;
+}
+
+bool WebSocketClient::send_frame(int opcode, const std::string& payload) {
+  if (fd_ < 0) return false;
+  std::string f;
+  f += static_cast<char>(0x80 | opcode);
+  const std::size_t n = payload.size();
+  if (n < 126) {
+    f += static_cast<char>(0x80 | n);
+  } else if (n < 65536) {
+    f += static_cast<char>(0x80 | 126);
+    f += static_cast<char>((n >> 8) & 0xFF);
+    f += static_cast<char>(n & 0xFF);
+  } else {
+    f += static_cast<char>(0x80 | 127);
+    for (int i = 7; i >= 0; --i) f += static_cast<char>((static_cast<std::uint64_t>(n) >> (8 * i)) & 0xFF);
+  }
+  unsigned char mask[4];
+  for (auto& m : mask) {
+    rng_ = rng_ * 1664525u + 1013904223u;
+    m = static_cast<unsigned char>(rng_ >> 24);
+  }
+  f.append(reinterpret_cast<const char*>(mask), 4);
+  for (std::size_t i = 0; i < n; ++i) f += static_cast<char>(payload[i] ^ static_cast<char>(mask[i % 4]));
+  return send(fd_, f.data(), f.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(f.size());
+}
+
+bool WebSocketClient::send_text(const std::string& text) {
+  if (!send_frame(0x1, text)) {
+    error_ = "send failed";
+    return false;
+  }
+  return true;
+}
+
+std::optional<std::string> WebSocketClient::receive_text(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::string message;
+  while (fd_ >= 0) {
+    std::string h;
+    if (!read_exact(2, &h, deadline)) return std::nullopt;
+    const auto b0 = static_cast<unsigned char>(h[0]);
+    const auto b1 = static_cast<unsigned char>(h[1]);
+    std::uint64_t n = b1 & 0x7F;
+    std::string ext;
+    if (n == 126) {
+      if (!read_exact(2, &ext, deadline)) return std::nullopt;
+      n = (static_cast<unsigned char>(ext[0]) << 8u) | static_cast<unsigned char>(ext[1]);
+    } else if (n == 127) {
+      if (!read_exact(8, &ext, deadline)) return std::nullopt;
+      n = 0;
+      for (char c : ext) n = (n << 8u) | static_cast<unsigned char>(c);
+    }
+    std::string mask;
+    if (b1 & 0x80) {
+      if (!read_exact(4, &mask, deadline)) return std::nullopt;
+    }
+    std::string payload;
+    // A frame that started arriving is read to its end (up to 5 s more) so the stream stays
+    // aligned even when the caller's timeout is short.
+    if (!read_exact(static_cast<std::size_t>(n), &payload, std::max(deadline, std::chrono::steady_clock::now() +
+                                                                                std::chrono::seconds(5)))) {
+      error_ = "truncated frame";
+      return std::nullopt;
+    }
+    if (!mask.empty()) {
+      for (std::size_t i = 0; i < payload.size(); ++i) payload[i] = static_cast<char>(payload[i] ^ mask[i % 4]);
+    }
+    const int opcode = b0 & 0x0F;
+    if (opcode == 0x8) {
+      ::close(fd_);
+      fd_ = -1;
+      error_ = "closed by peer";
+      return std::nullopt;
+    }
+    if (opcode == 0x9) {
+      send_frame(0xA, payload);
+      continue;
+    }
+    if (opcode == 0xA) continue;
+    message += payload;
+    if (b0 & 0x80) return message;
+  }
+  return std::nullopt;
+}
+
+}  // namespace holdwatch::bridge

@@ -1,0 +1,39 @@
+// A minimal RFC 6455 WebSocket client over a POSIX TCP socket (text frames only), enough for
+// the Signal K delta stream on 127.0.0.1: client frames are masked, pings are answered, a close
+// frame ends the connection. No TLS, no extensions (no permessage-deflate is offered).
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+namespace holdwatch::bridge {
+
+class WebSocketClient {
+ public:
+  WebSocketClient() = default;
+  ~WebSocketClient();
+  WebSocketClient(const WebSocketClient&) = delete;
+  WebSocketClient& operator=(const WebSocketClient&) = delete;
+
+  /// Connects and performs the upgrade handshake; false with `error()` on failure.
+  bool connect(const std::string& host, int port, const std::string& target,
+               std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
+  bool connected() const { return fd_ >= 0; }
+  bool send_text(const std::string& text);
+  /// Next text message, waiting up to `timeout`; nullopt on timeout or when the peer closed.
+  std::optional<std::string> receive_text(std::chrono::milliseconds timeout);
+  void close();
+  const std::string& error() const { return error_; }
+
+ private:
+  bool send_frame(int opcode, const std::string& payload);
+  bool read_exact(std::size_t n, std::string* out, std::chrono::steady_clock::time_point deadline);
+
+  int fd_ = -1;
+  std::string buffer_;  ///< bytes received but not yet consumed
+  std::string error_;
+  unsigned rng_ = 0x9E3779B9u;  ///< masking keys (RFC 6455 asks for unpredictability from proxies)
+};
+
+}  // namespace holdwatch::bridge

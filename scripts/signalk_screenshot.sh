@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# "A look for a person": starts a Signal K server in a loopback-only network namespace, pushes
+# a cargo-liquefaction alarm with holdwatch's own Signal K client (holdwatch_signalk_demo), and
+# takes a headless chromium screenshot of a Signal K web page showing it.
+#
+#   scripts/signalk_screenshot.sh [out.png] [page]
+#     out.png  default: reports/signalk_alarm.png
+#     page     URL path on the server, default /@mxtommy/kip/ (KIP: alarm list with MUTE/ACK);
+#              /admin/#/databrowser and /@signalk/freeboard-sk/ render too
+#   HOLDWATCH_BUILD_DIR  build folder with nodes/bridge/holdwatch_signalk_demo (default: build)
+#
+# Network: everything runs inside `unshare -n` with only `lo` up, so the server's listeners and
+# any multicast it might try cannot reach a real network. mDNS, the app store and the MFD
+# announcement are off; SIGNALK_DISABLE_SERVER_UPDATES=1. Needs root (or unprivileged user
+# namespaces) for unshare. The server is stopped by its own PID, also on failure.
+set -euo pipefail
+repo=$(cd "$(dirname "$0")/.." && pwd)
+if [ "${HOLDWATCH_IN_NETNS:-}" != 1 ]; then
+  out=${1:-$repo/reports/signalk_alarm.png}
+  mkdir -p "$(dirname "$out")"
+  out=$(cd "$(dirname "$out")" && pwd)/$(basename "$out")
+  entry=$(bash "$repo/scripts/install_signalk.sh" | tail -n 1)
+  command -v chromium >/dev/null || { echo "signalk_screenshot: chromium missing (apt-get install chromium)" >&2; exit 1; }
+  HOLDWATCH_IN_NETNS=1 HOLDWATCH_SIGNALK_ENTRY=$entry exec unshare -n -- bash "$0" "$out" "${2:-/@mxtommy/kip/}"
+fi
+
+out=$1
+page=$2
+ip link set lo up
+build=${HOLDWATCH_BUILD_DIR:-$repo/build}
+demo=$build/nodes/bridge/holdwatch_signalk_demo
+[ -x "$demo" ] || { echo "signalk_screenshot: $demo not built" >&2; exit 1; }
+work=$(mktemp -d /tmp/holdwatch_sk_shot.XXXXXX)
+server_pid=""
+cleanup() {
+  if [ -n "$server_pid" ] && kill -0 "$server_pid" 2>/dev/null; then
+    kill -INT "$server_pid" 2>/dev/null || true
+    for _ in $(seq 1 50); do kill -0 "$server_pid" 2>/dev/null || break; sleep 0.1; done
+    kill -KILL "$server_pid" 2>/dev/null || true
+    wait "$server_pid" 2>/dev/null || true
+  fi
+  rm -rf "$work"
+}
+trap cleanup EXIT
+mkdir -p "$work/cfg"
+cat >"$work/cfg/settings.json" <<'JSON'
+{"interfaces":{"appstore":false,"mfd_webapp":false,"nmea-tcp":false,"tcp":false},
+ "mdns":false,"ssl":false,"pipedProviders":[]}
+JSON
+echo '[{"context":"vessels.self","updates":[{"values":[{"path":"","value":{"name":"HOLDWATCH DEMO","mmsi":"230999999"}}]}]}]' \
+  >"$work/cfg/baseDeltas.json"
+port=3000
+SIGNALK_DISABLE_SERVER_UPDATES=1 PORT=$port node "$HOLDWATCH_SIGNALK_ENTRY" -c "$work/cfg" >"$work/server.log" 2>&1 &
+server_pid=$!
+for _ in $(seq 1 300); do
+  curl -sf -o /dev/null "http://127.0.0.1:$port/signalk" && break
+  kill -0 "$server_pid" 2>/dev/null || { cat "$work/server.log" >&2; exit 1; }
+  sleep 0.1
+done
+"$demo" --port "$port" --hold 1
+mkdir -p "$work/chromium"
+chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+  --disable-background-networking --disable-component-update --disable-sync \
+  --user-data-dir="$work/chromium" --hide-scrollbars --window-size=1280,900 \
+  --virtual-time-budget=8000 --screenshot="$out" "http://127.0.0.1:$port$page" >"$work/chromium.log" 2>&1 ||
+  { tail -n 20 "$work/chromium.log" >&2; exit 1; }
+[ -s "$out" ] || { echo "signalk_screenshot: no screenshot written" >&2; tail -n 20 "$work/chromium.log" >&2; exit 1; }
+echo "signalk_screenshot: wrote $out"

@@ -58,11 +58,15 @@ for _ in $(seq 1 300); do
   sleep 0.1
 done
 "$demo" --port "$port" --hold 1
-mkdir -p "$work/chromium"
-chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
-  --disable-background-networking --disable-component-update --disable-sync \
-  --user-data-dir="$work/chromium" --hide-scrollbars --window-size=1280,900 \
-  --virtual-time-budget=8000 --screenshot="$out" "http://127.0.0.1:$port$page" >"$work/chromium.log" 2>&1 ||
+# Chromium has been seen to hang now and then under parallel load: bound it and retry once.
+shot() {
+  rm -rf "$work/chromium" && mkdir -p "$work/chromium"
+  timeout 60 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+    --disable-background-networking --disable-component-update --disable-sync \
+    --user-data-dir="$work/chromium" --hide-scrollbars --window-size=1280,900 \
+    --virtual-time-budget=8000 --screenshot="$out" "http://127.0.0.1:$port$page" >"$work/chromium.log" 2>&1
+}
+shot || { echo "signalk_screenshot: chromium failed or hung, retrying once" >&2; shot; } ||
   { tail -n 20 "$work/chromium.log" >&2; exit 1; }
 [ -s "$out" ] || { echo "signalk_screenshot: no screenshot written" >&2; tail -n 20 "$work/chromium.log" >&2; exit 1; }
 echo "signalk_screenshot: wrote $out"

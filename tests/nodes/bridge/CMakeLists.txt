@@ -1,0 +1,39 @@
+# tests/nodes/bridge mirrors nodes/bridge/.
+#   test_bridge          sentences, IEC 61162-450 framing and UDP on 127.0.0.1, the publisher's
+#                        BAM behaviour; every emitted sentence checked by Debian's pynmea2
+#   test_bridge_signalk  round trip against a real signalk-server, run inside a loopback-only
+#                        network namespace (in_loopback_netns.sh); needs the install fixture
+#   bridge_signalk_screenshot  scripts/signalk_screenshot.sh + a PNG check (not blank)
+# The Signal K server is installed once by the fixture bridge_signalk_install (npm, cached in
+# .cache/signalk); if that fails the dependent tests fail, they are not skipped.
+set(bridge_test_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(signalk_entry ${PROJECT_SOURCE_DIR}/.cache/signalk/node_modules/signalk-server/bin/signalk-server)
+
+add_executable(test_bridge nmea0183_test.cpp alert_sentences_test.cpp iec61162_450_test.cpp
+               alert_publisher_test.cpp)
+target_link_libraries(test_bridge PRIVATE holdwatch_bridge holdwatch_test_support GTest::gtest_main)
+target_compile_definitions(test_bridge PRIVATE HOLDWATCH_BRIDGE_TEST_DIR="${bridge_test_dir}")
+holdwatch_project_target(test_bridge)
+gtest_discover_tests(test_bridge DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS "nodes;bridge")
+
+add_test(NAME bridge_signalk_install COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/install_signalk.sh)
+set_tests_properties(bridge_signalk_install PROPERTIES FIXTURES_SETUP signalk TIMEOUT 900
+                     LABELS "nodes;bridge")
+
+add_executable(test_bridge_signalk signalk_test.cpp)
+target_link_libraries(test_bridge_signalk PRIVATE holdwatch_bridge holdwatch_test_support GTest::gtest_main)
+target_compile_definitions(test_bridge_signalk PRIVATE HOLDWATCH_SIGNALK_ENTRY="${signalk_entry}")
+holdwatch_project_target(test_bridge_signalk)
+# The emulator runs discovery and every test inside a fresh loopback-only namespace.
+set_target_properties(test_bridge_signalk PROPERTIES
+  CROSSCOMPILING_EMULATOR ${bridge_test_dir}/in_loopback_netns.sh)
+gtest_discover_tests(test_bridge_signalk DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 LABELS "nodes;bridge" FIXTURES_REQUIRED signalk RESOURCE_LOCK signalk_server)
+
+add_test(NAME bridge_signalk_screenshot
+         COMMAND sh -c "bash '${PROJECT_SOURCE_DIR}/scripts/signalk_screenshot.sh' '${PROJECT_BINARY_DIR}/signalk_alarm.png' && /usr/bin/python3 '${bridge_test_dir}/check_png.py' '${PROJECT_BINARY_DIR}/signalk_alarm.png'")
+set_tests_properties(bridge_signalk_screenshot PROPERTIES FIXTURES_REQUIRED signalk TIMEOUT 180
+                     RESOURCE_LOCK signalk_server
+                     LABELS "nodes;bridge" ENVIRONMENT HOLDWATCH_BUILD_DIR=${PROJECT_BINARY_DIR})
+add_test(NAME bridge_check_sentences_self_test COMMAND /usr/bin/python3 ${bridge_test_dir}/check_sentences.py --self-test)
+set_tests_properties(bridge_check_sentences_self_test PROPERTIES LABELS "nodes;bridge")

@@ -14,7 +14,7 @@ add_executable(test_bridge nmea0183_test.cpp alert_sentences_test.cpp iec61162_4
 target_link_libraries(test_bridge PRIVATE holdwatch_bridge holdwatch_test_support GTest::gtest_main)
 target_compile_definitions(test_bridge PRIVATE HOLDWATCH_BRIDGE_TEST_DIR="${bridge_test_dir}")
 holdwatch_project_target(test_bridge)
-gtest_discover_tests(test_bridge DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS "nodes;bridge")
+gtest_discover_tests(test_bridge DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS bridge)
 
 add_test(NAME bridge_signalk_install COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/install_signalk.sh)
 set_tests_properties(bridge_signalk_install PROPERTIES FIXTURES_SETUP signalk TIMEOUT 900
@@ -28,7 +28,7 @@ holdwatch_project_target(test_bridge_signalk)
 set_target_properties(test_bridge_signalk PROPERTIES
   CROSSCOMPILING_EMULATOR ${bridge_test_dir}/in_loopback_netns.sh)
 gtest_discover_tests(test_bridge_signalk DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 120 LABELS "nodes;bridge" FIXTURES_REQUIRED signalk RESOURCE_LOCK signalk_server)
+  PROPERTIES TIMEOUT 300 LABELS bridge FIXTURES_REQUIRED signalk RESOURCE_LOCK signalk_server)
 
 add_test(NAME bridge_signalk_screenshot
          COMMAND sh -c "bash '${PROJECT_SOURCE_DIR}/scripts/signalk_screenshot.sh' '${PROJECT_BINARY_DIR}/signalk_alarm.png' && /usr/bin/python3 '${bridge_test_dir}/check_png.py' '${PROJECT_BINARY_DIR}/signalk_alarm.png'")

@@ -4,6 +4,7 @@
 // notifications API as a bridge display would, and sees holdwatch's AlertManager follow.
 // The whole binary runs in a loopback-only network namespace (in_loopback_netns.sh); each test
 // has its own server and throwaway config dir, stopped by PID in the fixture's destructor.
+// Start-up takes ~5 s on an idle machine; under the full parallel suite it has taken over 40 s.
 #include "nodes/bridge/signalk_client.hpp"
 
 #include <gtest/gtest.h>
@@ -42,13 +43,13 @@ class SignalKServer {
     process_ = ChildProcess({"node", entry, "-c", dir_.path()},
                             {{"PORT", std::to_string(port_)}, {"SIGNALK_DISABLE_SERVER_UPDATES", "1"}},
                             dir_.path() + "/server.log");
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(40);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (std::chrono::steady_clock::now() < deadline) {
       if (!process_.running()) throw std::runtime_error("signalk-server exited:\n" + process_.logTail());
       if (http_request("127.0.0.1", port_, "GET", "/signalk").status == 200) return;
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    throw std::runtime_error("signalk-server not up within 40 s:\n" + process_.logTail());
+    throw std::runtime_error("signalk-server not up within 120 s:\n" + process_.logTail());
   }
   int port() const { return port_; }
   json get(const std::string& target) const {

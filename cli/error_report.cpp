@@ -222,10 +222,10 @@ int error_command(const std::vector<std::string>& args) {
   std::ofstream g(gp);
   g << "set datafile separator ','\nset terminal png size 1000,650\nset output '" << (fs::path(out) / "error_vs_runtime.png").string()
     << "'\nset termoption noenhanced\nset logscale xy\nset grid\nset xlabel 'wall time per run [s]'\n"
-       "set ylabel 'combined error vs reference [-]'\nset title 'Error against run time, S1 hold 3 (reference: "
+       "set ylabel 'combined error vs reference [-] (reference drawn at 1e-4)'\nset title 'Error against run time, S1 hold 3 (reference: "
     << rs.front().level.name << ")'\nset key top right\n"
        "plot '" << csv << "' every ::1 using 6:($19>0?$19:1e-4) with points pt 7 ps 1.5 title 'levels', "
-       "'' every ::1 using 6:($20==1?($19>0?$19:1e-4):1/0) with linespoints pt 6 ps 2.5 lw 2 title 'Pareto front', "
+       "'' every ::1 using 6:($20==1?($19>0?$19:1e-4):1/0) smooth unique with linespoints pt 6 ps 2.5 lw 2 title 'Pareto front', "
        "'' every ::1 using 6:($21==1?($19>0?$19:1e-4):1/0) with points pt 3 ps 3 lw 2 title 'predictor default', "
        "'' every ::1 using 6:($19>0?$19:1e-4):1 with labels offset 1,1 font ',8' notitle\n";
   g.close();

@@ -172,6 +172,41 @@ waves:
   # seed: 1                   # jonswap: seed of phases and frequency jitter
   # components: 300           # jonswap: number of components, 1..100000
 
+# Simulated sensors (physics.md 6, scene/sensor_schema.cpp); need a dynamic hull. What is not
+# named is not built. The simulator node publishes them on /hull/imu and
+# /hold/<hold>/pore_pressure/<index>; each sensor draws from its own seeded stream.
+# sensors:
+#   imu:                      # the hull IMU (sensor_msgs/Imu: roll quaternion, rates, specific force)
+#     rate_hz: 50             # sampling rate [Hz], 1..1000; default 50
+#     noise:                  # white noise standard deviations
+#       roll_rad: 0.0005      # of the roll angle [rad]; default 0.0005
+#       roll_rate_rad_s: 0.001  # of the roll rate [rad/s]; default 0.001
+#       accel_m_s2: 0.01      # of each acceleration axis [m/s^2]; default 0.01
+#     bias:                   # constant offsets
+#       roll_rad: 0           # [rad], -0.5..0.5; default 0
+#       roll_rate_rad_s: 0    # [rad/s], -0.5..0.5; default 0
+#     quantisation_rad: 0     # quantisation step of the roll output [rad], 0..0.1; 0 = none
+#     latency_s: 0.005        # measurement to delivery [s], 0..10; default 0.005
+#     dropout: 0              # probability that a sample is lost [-], 0..1; default 0
+#     seed: 101               # noise stream seed; default 101
+#   pore_pressure:            # transducers; FluidPressure readings are absolute [Pa]
+#     - hold: 1               # hold number (1 = first entry of hull.holds); default 1
+#       index: 0              # sensor number j in /hold/<k>/pore_pressure/<j>, 0..999; default
+#                             #   its position in this list; (hold, index) must be unique
+#       y_m: 0.0              # position in the hold section, hull frame [m], required, inside
+#       z_m: -7.0             #   the hold polygon
+#       radius_m: 0.05        # pore pressure averaged over particles within this distance [m];
+#                             #   the nearest particle when none is that close; default 0.05
+#       rate_hz: 2            # sampling rate [Hz], 0.01..100; default 2
+#       noise_pa: 50          # white noise standard deviation [Pa]; default 50
+#       dropout: 0            # probability that a reading is lost [-], 0..1; default 0
+#       faults:               # faults active over [start_s, end_s]; default none
+#         - type: stuck       # stuck (holds the reading) | drift | dropout (no readings)
+#           start_s: 100      # [s] of simulated time; default 0
+#           end_s: 200        # [s]; default never
+#           drift_pa_s: 0     # drift rate [Pa/s], required for (and only for) type: drift
+#       seed: 202             # noise stream seed; default 202 + position in the list
+
 time:
   duration_s: 2               # simulated time after settling [s]
   dt_s: 1.0e-4                # time step [s]; leave out for the automatic step. A step above the

@@ -11,6 +11,7 @@
 #include "sim_core/coupled/ship_cargo.hpp"
 #include "sim_core/dem/cargo_scene.hpp"
 #include "sim_core/liquefaction/cargo_liquefaction.hpp"
+#include "sim_core/sensors/sensor_models.hpp"
 
 namespace holdwatch::scene {
 
@@ -32,6 +33,13 @@ struct HullComponent {
   double roll_period = 0.0;            ///< natural roll period of the loaded ship [s]
 };
 
+/// The `sensors:` component (scene/sensor_schema.cpp): what the simulator measures. Needs a dynamic
+/// hull; pore-pressure sensors refer to its holds by number (1 = the first entry of hull.holds).
+struct SensorsComponent {
+  std::optional<sensors::ImuDef> imu;                  ///< the hull IMU; empty = none
+  std::vector<sensors::PressureSensorDef> pore_pressure;  ///< transducers, any hold
+};
+
 struct Scene {
   std::string file;         ///< path it was loaded from
   std::string name;
@@ -41,6 +49,7 @@ struct Scene {
   std::optional<liquefaction::CargoLiquefactionDef> liquefaction;
   std::optional<HullComponent> hull;        ///< the hull component
   std::optional<coupled::WavesDef> waves;   ///< the waves component (needs a dynamic hull)
+  std::optional<SensorsComponent> sensors;  ///< the sensors component (needs a dynamic hull)
   OutputsDef outputs;
   std::set<std::string> keys_read;  ///< every key path the loader looked at
 };
@@ -53,6 +62,11 @@ std::optional<liquefaction::CargoLiquefactionDef> read_liquefaction(
 /// Reads the `hull:` and `waves:` components into `scene` (after its cargo); a component the file
 /// does not name stays empty. Throws SceneError with the key path (scene/ship_schema.cpp).
 void read_ship_components(YamlReader& root, Scene& scene);
+
+/// Reads the `sensors:` component (after the hull): empty when the file does not name it; refused
+/// (SceneError) without a dynamic hull, for a hold the hull does not have, a position outside the
+/// hold section, a duplicate (hold, index) or any out-of-range value.
+std::optional<SensorsComponent> read_sensors(YamlReader& root, const Scene& scene);
 
 /// One "--set a.b.c=value" override.
 struct Override {

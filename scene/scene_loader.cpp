@@ -285,6 +285,7 @@ Scene read_scene(YAML::Node root_node, const std::string& file, const std::vecto
   }
   scene.liquefaction = read_liquefaction(root, scene.cargo);
   read_ship_components(root, scene);
+  scene.sensors = read_sensors(root, scene);
   YamlReader out = root.map("outputs");
   scene.outputs.plot = out.boolean("plot", true);
   scene.outputs.snapshots = out.boolean("snapshots", true);

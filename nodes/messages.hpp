@@ -101,7 +101,7 @@ enum class ModelHealth : std::uint8_t { kOk = 0, kDegraded = 1, kFailed = 2 };
 // /cargo/<k>/state (>= 1 Hz).
 struct CargoState {
   Header header;                         // stamp: model time of the nowcast; frame_id "hold_<k>"
-  std::int32_t hold_index = 0;           // [-] hold number k (0-based)
+  std::int32_t hold_index = 0;           // [-] hold number k (1-based, as in the scene)
   double liquefied_fraction = 0;         // [-] 0..1 of the cargo mass
   double mean_saturation = 0;            // [-] 0..1 of the pore space
   double cog_shift_y_m = 0;              // [m] transverse shift of the cargo CoG

@@ -7,7 +7,7 @@ uint8 HEALTH_DEGRADED=1
 uint8 HEALTH_FAILED=2
 
 Header header                # [-] stamp: model time of the nowcast; frame_id: hold frame
-int32 hold_index             # [-] hold number k (0-based), as in the topic name
+int32 hold_index             # [-] hold number k (1-based, as in the scene), as in the topic name
 float64 liquefied_fraction   # [-] fraction 0..1 of the cargo mass that is liquefied
 float64 mean_saturation      # [-] mean degree of saturation 0..1 of the pore space
 float64 cog_shift_y          # [m] transverse shift of the cargo centre of gravity from upright

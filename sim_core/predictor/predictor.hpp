@@ -175,6 +175,10 @@ class Predictor {
   /// Builds and settles every hold's reduced model. Throws std::invalid_argument when a hold
   /// definition is inconsistent.
   explicit Predictor(const PredictorDef& def);
+  /// Deep copy (every hold's model with its liquefaction state, guards, alerts, roll model): a
+  /// snapshot a forecast can run on in another thread while the original keeps advancing.
+  Predictor(const Predictor& other) = default;
+  Predictor& operator=(const Predictor&) = delete;
 
   /// One IMU sample; `now` is the receive clock [s]. Bad input is rejected and counted.
   GuardResult on_imu(const ImuInput& sample, double now);
@@ -204,6 +208,12 @@ class Predictor {
 
  private:
   struct HoldRuntime {
+    HoldRuntime() = default;
+    HoldRuntime(HoldRuntime&&) = default;
+    HoldRuntime& operator=(HoldRuntime&&) = default;
+    HoldRuntime(const HoldRuntime& o)
+        : model(o.model ? std::make_unique<dem::CargoModel>(*o.model) : nullptr),
+          cog0(o.cog0), scale(o.scale), correction(o.correction), guards(o.guards) {}
     std::unique_ptr<dem::CargoModel> model;
     dem::Vec2 cog0;
     double scale = 1;  ///< hold length / section thickness

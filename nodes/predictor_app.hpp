@@ -1,0 +1,170 @@
+// The predictor node's logic, free of middleware: predictor::Predictor fed from the sensor
+// topics, publishing its nowcast, forecasts, warnings and diagnostics on any Transport.
+//
+// Inputs: /hull/imu (msg::Imu -> ImuInput: roll from the quaternion, rate = angular_velocity.x,
+// specific force y/z, orientation_covariance[0], frame id), /hold/<k>/pore_pressure/<j> for every
+// sensor of the predictor definition, /stability/ack (-> alerts().command), /clock (sim time).
+// Outputs: /cargo/<k>/state every state period of model time, /stability/warning on change
+// (alerts().take_changed()) and every cyclic period for each active alert, /cargo/forecast after
+// every forecast, /diagnostics every diagnostics period.
+//
+// Time. The predictor's time line is the data's: stamps minus an origin (the whole second of the
+// first stamp when stamps are Unix times, else 0) so that doubles keep their resolution; output
+// stamps add the origin back. "Receive clock" (`now`, for the input guards and lost sensors):
+// the wall clock in live mode, the newest /clock with use_sim_time, the data time in
+// deterministic mode.
+//
+// Modes.
+// * live (default): inputs are used as they arrive; after every IMU sample the nowcast is
+//   advanced to it; forecasts run on a worker thread from a snapshot (Predictor copy) while the
+//   nowcast goes on, and a forecast that took longer than its budget (half the forecast period)
+//   halves the ensemble of the next one (the diagnostics say so).
+// * deterministic (replay, tests): inputs pass a reorder buffer and are used in stamp order
+//   (ties: pressure before IMU, then by hold and index) once the newest IMU stamp is `hold_back_s`
+//   past them; forecasts run synchronously when due with the full ensemble; every output is a
+//   function of the input data alone, whatever the transport or the arrival interleaving, as long
+//   as no input arrives later than hold_back_s of data time behind the IMU stream (such an input
+//   is counted as late and dropped). finish() drains the buffer.
+//
+// Threading: every public function runs on the node's thread (the one that spins the transport);
+// the only other thread is the forecast worker of live mode, which touches nothing but its
+// snapshot. Bad inputs are counted with their reason and never throw.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <future>
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "nodes/messages.hpp"
+#include "nodes/transport/transport.hpp"
+#include "sim_core/predictor/predictor.hpp"
+
+namespace holdwatch::nodes {
+
+struct PredictorAppConfig {
+  bool deterministic = false;      ///< see the header note
+  bool use_sim_time = false;       ///< receive clock from /clock (live mode)
+  double hold_back_s = 1.0;        ///< deterministic reorder window [s of data time]
+  double state_period_s = 1.0;     ///< /cargo/<k>/state period [s]; 0 = after every IMU sample
+  double assess_period_s = 0.1;    ///< alert rules evaluated this often [s]
+  double warning_cyclic_s = 10.0;  ///< active alerts repeated this often [s]
+  double diagnostics_period_s = 1.0;  ///< [s]
+  double duration_s = 0;           ///< stop once the model time reaches this [s]; 0 = never
+  /// QoS of the sensor topics: kSensorData (default) or kReliable (tests, replay: no loss).
+  transport::Qos sensor_qos = transport::Qos::kSensorData;
+  std::string node_name = "holdwatch_predictor";
+};
+
+/// Input counters of the node (the core's guards count again inside the predictor).
+struct PredictorAppStats {
+  std::uint64_t imu_received = 0, imu_accepted = 0, imu_rejected = 0;
+  std::uint64_t pressure_received = 0, pressure_accepted = 0, pressure_rejected = 0;
+  std::uint64_t late_dropped = 0;        ///< deterministic: arrived behind the hold-back window
+  std::uint64_t before_first_clock = 0;  ///< use_sim_time: arrived before any /clock
+  std::uint64_t acks = 0, acks_refused = 0;
+  std::uint64_t states_published = 0, warnings_published = 0, forecasts_published = 0;
+  std::uint64_t diagnostics_published = 0;
+  std::array<std::uint64_t, static_cast<int>(predictor::InputIssue::kCount)> imu_issues{};
+  std::array<std::uint64_t, static_cast<int>(predictor::InputIssue::kCount)> pressure_issues{};
+  double processing_wall_s = 0;     ///< wall time spent in inputs and outputs [s]
+  double last_forecast_wall_s = 0;  ///< [s]
+  int forecast_members = 0;         ///< ensemble size of the latest forecast
+};
+
+class PredictorApp {
+ public:
+  /// Builds the predictor (its reduced hold models are filled and settled here) and subscribes.
+  /// Throws std::invalid_argument for an inconsistent definition.
+  PredictorApp(transport::Transport& transport, const predictor::PredictorDef& def,
+               const PredictorAppConfig& config = {});
+  ~PredictorApp();  ///< waits for a forecast in flight
+  PredictorApp(const PredictorApp&) = delete;
+  PredictorApp& operator=(const PredictorApp&) = delete;
+
+  /// Spins the transport once (callbacks feed the inputs), then does the work that is due.
+  std::size_t spinOnce();
+  /// Spins until `stop`, or until the model time reaches the configured duration; waits up to
+  /// `idle_timeout_s` of wall time without input before giving up when that is > 0. Returns the
+  /// exit status: 0 normal, 2 idle timeout.
+  int run(const std::atomic<bool>* stop = nullptr, double idle_timeout_s = 0);
+  /// Deterministic: uses every buffered input. Live: waits for the forecast in flight and
+  /// publishes it. Then publishes a final state, warnings and diagnostics.
+  void finish();
+
+  // Inputs (what the subscriptions call; public for tests, the benchmark and replay).
+  void on_imu(const msg::Imu& m);
+  void on_pressure(int hold, int index, const msg::FluidPressure& m);
+  void on_ack(const msg::StabilityAck& m);
+  void on_clock(const msg::Clock& m);
+
+  /// Model time [s from the origin] and whether the configured duration is reached.
+  double time() const { return predictor_.time(); }
+  bool reached_duration() const;
+  const predictor::Predictor& predictor() const { return predictor_; }
+  const PredictorAppStats& stats() const { return stats_; }
+
+  /// The conversions the node uses (exposed for tests).
+  static predictor::ImuInput to_imu_input(const msg::Imu& m, msg::TimeNs origin_ns);
+  static msg::StabilityWarning to_warning(const predictor::Alert& a, msg::TimeNs stamp_ns);
+
+ private:
+  struct Input {
+    int kind = 0;  ///< 0 pressure, 1 IMU (pressure first at equal stamps)
+    int hold = 0, index = 0;
+    msg::Imu imu;
+    msg::FluidPressure pressure;
+  };
+  using InputKey = std::tuple<msg::TimeNs, int, int, int, std::uint64_t>;
+
+  void set_origin(msg::TimeNs stamp_ns);
+  double now() const;
+  void use_imu(const msg::Imu& m, double now);
+  void use_pressure(int hold, int index, const msg::FluidPressure& m, double now);
+  void release_buffered(msg::TimeNs up_to_ns);
+  void after_input(double now, bool imu_used);
+  void tick(double now);
+  bool beyond_duration(msg::TimeNs stamp_ns) const;
+  void publish_states();
+  void publish_changed_warnings(bool cyclic);
+  void publish_forecast(const predictor::ForecastResult& f);
+  void publish_diagnostics(double now);
+  void start_forecast();
+  void poll_forecast(bool wait);
+  msg::TimeNs out_stamp(double t) const { return origin_ns_ + msg::fromSeconds(t); }
+
+  transport::Transport& transport_;
+  PredictorAppConfig config_;
+  predictor::Predictor predictor_;
+  transport::Topic<msg::Imu> imu_topic_;
+  std::vector<transport::Topic<msg::CargoState>> state_topics_;
+
+  bool have_origin_ = false;
+  msg::TimeNs origin_ns_ = 0;
+  msg::TimeNs clock_ns_ = 0;
+  bool have_clock_ = false;
+  // Deterministic reorder buffer.
+  std::map<InputKey, Input> buffer_;
+  std::uint64_t arrival_ = 0;
+  int imu_jumps_ = 0;  ///< consecutive IMU stamps far ahead of the watermark
+  msg::TimeNs newest_imu_ns_ = 0;
+  msg::TimeNs released_ns_ = -1;
+  bool have_imu_ = false;
+  // Schedules [s of model time, or receive time for diagnostics].
+  double next_state_ = 0, next_assess_ = 0, next_cyclic_ = 0, next_diagnostics_ = -1e300;
+  double last_forecast_start_ = -1e300;
+  double last_input_wall_ = 0;
+  // Live forecast worker.
+  std::future<predictor::ForecastResult> forecast_future_;
+  bool forecast_in_flight_ = false;
+  int forecast_members_next_ = 0;
+  std::string degraded_;
+  PredictorAppStats stats_;
+};
+
+}  // namespace holdwatch::nodes

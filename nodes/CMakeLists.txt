@@ -14,3 +14,10 @@ else()
   target_include_directories(holdwatch_nodes INTERFACE ${PROJECT_SOURCE_DIR})
   target_link_libraries(holdwatch_nodes INTERFACE holdwatch_scene holdwatch_transport)
 endif()
+
+# The node executables: one small main each, the transport chosen on the command line.
+foreach(node simulator predictor)
+  add_executable(holdwatch_${node}_node mains/holdwatch_${node}_node.cpp)
+  target_link_libraries(holdwatch_${node}_node PRIVATE holdwatch_nodes)
+  holdwatch_project_target(holdwatch_${node}_node)
+endforeach()

@@ -1,0 +1,44 @@
+// The wave/hull simulator node: SimulatorApp on the transport named by --transport (see
+// nodes/node_options.hpp). With --transport inprocess it runs the whole in-process voyage.
+#include <chrono>
+#include <cstdio>
+
+#include "nodes/node_options.hpp"
+#include "nodes/simulator_app.hpp"
+#include "nodes/voyage.hpp"
+
+namespace hn = holdwatch::nodes;
+
+static int simulator_main(int argc, char** argv) {
+  const hn::NodeOptions o = hn::parse_node_options(argc, argv, "holdwatch_simulator");
+  const holdwatch::scene::Scene scene = holdwatch::scene::load_scene(o.scene_file, o.overrides);
+  hn::install_stop_handlers();
+  if (o.transport == "inprocess") {
+    hn::VoyageConfig vc{o.duration_s, 0.1, o.real_time, o.rate, {}};
+    hn::run_voyage(scene, vc, [](const auto& w) { std::printf("%s\n", hn::describe(w).c_str()); });
+    return 0;
+  }
+  auto transport = hn::make_node_transport(o);
+  hn::SimulatorConfig c;
+  c.duration_s = o.duration_s;
+  c.real_time = o.real_time;
+  c.rate = o.rate;
+  c.node_name = o.node_name;
+  c.sensor_qos = o.reliable_sensors ? holdwatch::nodes::transport::Qos::kReliable
+                                    : holdwatch::nodes::transport::Qos::kSensorData;
+  // Live without sim time: stamps are Unix time from the start of the run.
+  if (o.real_time && !o.use_sim_time) {
+    c.stamp_origin_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                            std::chrono::system_clock::now().time_since_epoch()).count();
+  }
+  hn::SimulatorApp app(*transport, scene, c);
+  const int status = app.run(&hn::stop_requested());
+  std::fprintf(stderr, "holdwatch_simulator: %.2f s simulated in %.2f s wall, %llu IMU, %llu pressure samples\n",
+               app.time(), app.stats().wall_seconds, static_cast<unsigned long long>(app.stats().imu_published),
+               static_cast<unsigned long long>(app.stats().pressure_published));
+  return status;
+}
+
+int main(int argc, char** argv) {
+  return hn::guarded_main("holdwatch_simulator_node", argc, argv, simulator_main);
+}

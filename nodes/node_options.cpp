@@ -1,0 +1,118 @@
+#include "nodes/node_options.hpp"
+
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <stdexcept>
+
+#include "nodes/transport/transport_factory.hpp"
+
+namespace holdwatch::nodes {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int) {
+  g_stop.store(true);
+}
+
+double to_number(const std::string& option, const std::string& value) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(value, &used);
+    if (used == value.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument(option + " needs a number, got '" + value + "'");
+}
+
+}  // namespace
+
+std::string node_usage(const std::string& program) {
+  return "usage: " + program +
+         " --scene <file.yaml> [--transport inprocess|ros|lcm|dds] [--set key=value]...\n"
+         "  [--lcm-url tcpq://127.0.0.1:<port>] [--dds-domain <id>] [--dds-udp-only] [--dds-profile <xml>]\n"
+         "  [--ros-master <uri>] [--real-time] [--rate <x>] [--duration <s>] [--use-sim-time]\n"
+         "  [--deterministic] [--reliable-sensors] [--state-period <s>] [--idle-timeout <s>] [--node-name <name>]\n";
+}
+
+NodeOptions parse_node_options(int argc, char** argv, const std::string& default_node_name) {
+  NodeOptions o;
+  o.node_name = default_node_name;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--transport") {
+      o.transport = value();
+    } else if (a == "--scene") {
+      o.scene_file = value();
+    } else if (a == "--set") {
+      o.overrides.push_back(scene::parse_override(value()));
+    } else if (a == "--lcm-url") {
+      o.transport_options.lcm.url = value();
+    } else if (a == "--dds-domain") {
+      o.transport_options.dds.domain_id = static_cast<int>(to_number(a, value()));
+    } else if (a == "--dds-udp-only") {
+      o.transport_options.dds.shared_memory = false;
+    } else if (a == "--dds-profile") {
+      o.transport_options.dds.profile_file = value();
+    } else if (a == "--ros-master") {
+      o.transport_options.ros.master_uri = value();
+    } else if (a == "--real-time") {
+      o.real_time = true;
+    } else if (a == "--rate") {
+      o.rate = to_number(a, value());
+      o.real_time = true;
+      if (!(o.rate > 0)) throw std::invalid_argument("--rate must be > 0");
+    } else if (a == "--duration") {
+      o.duration_s = to_number(a, value());
+    } else if (a == "--use-sim-time") {
+      o.use_sim_time = true;
+    } else if (a == "--deterministic") {
+      o.deterministic = true;
+    } else if (a == "--reliable-sensors") {
+      o.reliable_sensors = true;
+    } else if (a == "--state-period") {
+      o.state_period_s = to_number(a, value());
+    } else if (a == "--idle-timeout") {
+      o.idle_timeout_s = to_number(a, value());
+    } else if (a == "--node-name") {
+      o.node_name = value();
+    } else if (a == "--help" || a == "-h") {
+      throw std::invalid_argument(node_usage(argv[0]));
+    } else {
+      throw std::invalid_argument("unknown option '" + a + "'\n" + node_usage(argv[0]));
+    }
+  }
+  if (o.scene_file.empty()) throw std::invalid_argument("--scene is required\n" + node_usage(argv[0]));
+  o.transport_options.ros.node_name = o.node_name;
+  o.transport_options.dds.participant_name = o.node_name;
+  return o;
+}
+
+const std::atomic<bool>& stop_requested() {
+  return g_stop;
+}
+
+void install_stop_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+
+std::unique_ptr<transport::Transport> make_node_transport(const NodeOptions& o) {
+  return transport::makeTransport(o.transport, o.transport_options);
+}
+
+int guarded_main(const std::string& program, int argc, char** argv, int (*main_body)(int, char**)) {
+  try {
+    return main_body(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << program << ": " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace holdwatch::nodes

@@ -1,0 +1,65 @@
+// Command line of the node executables (holdwatch_simulator_node, holdwatch_predictor_node),
+// shared so that both mains stay a few lines: options, the transport they select, and a stop
+// flag set by SIGINT/SIGTERM.
+//
+//   --transport inprocess|ros|lcm|dds   default inprocess (then the main runs the in-process
+//                                       voyage: simulator and predictor in this one process)
+//   --scene <file.yaml>                 required; --set key.path=value overrides scene keys
+//   --lcm-url tcpq://127.0.0.1:<port>   LCM hub (default tcpq://127.0.0.1:7700); memq:// too
+//   --dds-domain <id>                   Fast DDS domain (default 0); --dds-udp-only: no SHM;
+//   --dds-profile <xml>                 a Fast DDS XML profile (loopback only)
+//   --ros-master <uri>                  default $ROS_MASTER_URI, else http://127.0.0.1:11311
+//   --real-time                         simulator: pace by the wall clock; --rate <x> sets the
+//                                       speed-up (implies --real-time)
+//   --duration <s>                      simulated time to run (default: the scene's)
+//   --use-sim-time                      simulator: stamps are sim time and /clock is published;
+//                                       predictor: its receive clock is /clock
+//   --deterministic                     predictor: stamp-ordered deterministic mode (replay, tests)
+//   --reliable-sensors                  IMU and pressure topics reliable (both nodes must agree)
+//   --state-period <s>                  predictor: /cargo/<k>/state period (0: every IMU sample)
+//   --idle-timeout <s>                  predictor: exit 2 after this long without input
+//   --node-name <name>                  ROS node / DDS participant name
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nodes/transport/transport.hpp"
+#include "nodes/transport/transport_options.hpp"
+#include "scene/scene.hpp"
+
+namespace holdwatch::nodes {
+
+struct NodeOptions {
+  std::string transport = "inprocess";
+  std::string scene_file;
+  std::vector<scene::Override> overrides;
+  transport::TransportOptions transport_options;
+  bool real_time = false;
+  double rate = 1.0;
+  double duration_s = 0;
+  bool use_sim_time = false;
+  bool deterministic = false;
+  bool reliable_sensors = false;
+  double state_period_s = 1.0;
+  double idle_timeout_s = 0;
+  std::string node_name;
+};
+
+/// Parses argv; throws std::invalid_argument with the reason (unknown option, missing value).
+NodeOptions parse_node_options(int argc, char** argv, const std::string& default_node_name);
+std::string node_usage(const std::string& program);
+
+/// Set by SIGINT / SIGTERM once install_stop_handlers() ran.
+const std::atomic<bool>& stop_requested();
+void install_stop_handlers();
+
+/// The transport the options name (ROS node / DDS participant named after the node).
+std::unique_ptr<transport::Transport> make_node_transport(const NodeOptions& o);
+
+/// Runs main_body, printing any exception to stderr as "<program>: <what>" (exit status 1).
+int guarded_main(const std::string& program, int argc, char** argv, int (*main_body)(int, char**));
+
+}  // namespace holdwatch::nodes

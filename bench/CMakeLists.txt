@@ -12,3 +12,13 @@ endforeach()
 add_executable(holdwatch_bench scene_timer.cpp)
 target_link_libraries(holdwatch_bench PRIVATE holdwatch_scene)
 holdwatch_project_target(holdwatch_bench)
+
+# Plain executable: node latency per transport and the predictor's CPU use (needs the test
+# support for servers and child processes).
+if(TARGET holdwatch_test_support AND TARGET holdwatch_predictor_node)
+  add_executable(holdwatch_nodes_bench nodes_latency.cpp)
+  target_link_libraries(holdwatch_nodes_bench PRIVATE holdwatch_nodes holdwatch_test_support)
+  target_compile_definitions(holdwatch_nodes_bench PRIVATE HOLDWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
+  holdwatch_project_target(holdwatch_nodes_bench)
+endif()

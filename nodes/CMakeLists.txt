@@ -21,3 +21,16 @@ foreach(node simulator predictor)
   target_link_libraries(holdwatch_${node}_node PRIVATE holdwatch_nodes)
   holdwatch_project_target(holdwatch_${node}_node)
 endforeach()
+
+# A ROS package directory for roslaunch (<build>/ros/holdwatch: package.xml, the launch files and
+# links to the node executables); roslaunch finds it through ROS_PACKAGE_PATH=<build>/ros.
+set(HOLDWATCH_ROS_PKG ${PROJECT_BINARY_DIR}/ros/holdwatch)
+file(MAKE_DIRECTORY ${HOLDWATCH_ROS_PKG})
+configure_file(${PROJECT_SOURCE_DIR}/launch_configs/ros/package.xml ${HOLDWATCH_ROS_PKG}/package.xml COPYONLY)
+configure_file(${PROJECT_SOURCE_DIR}/launch_configs/ros/holdwatch_voyage.launch
+               ${HOLDWATCH_ROS_PKG}/holdwatch_voyage.launch COPYONLY)
+foreach(node simulator predictor)
+  add_custom_command(TARGET holdwatch_${node}_node POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:holdwatch_${node}_node>
+            ${HOLDWATCH_ROS_PKG}/holdwatch_${node}_node)
+endforeach()

@@ -33,7 +33,8 @@ std::string node_usage(const std::string& program) {
          " --scene <file.yaml> [--transport inprocess|ros|lcm|dds] [--set key=value]...\n"
          "  [--lcm-url tcpq://127.0.0.1:<port>] [--dds-domain <id>] [--dds-udp-only] [--dds-profile <xml>]\n"
          "  [--ros-master <uri>] [--real-time] [--rate <x>] [--duration <s>] [--use-sim-time]\n"
-         "  [--deterministic] [--reliable-sensors] [--state-period <s>] [--idle-timeout <s>] [--node-name <name>]\n";
+         "  [--deterministic] [--reliable-sensors] [--state-period <s>] [--idle-timeout <s>] [--node-name <name>]\n"
+         "  [--wait-for-subscribers <n>]\n";
 }
 
 NodeOptions parse_node_options(int argc, char** argv, const std::string& default_node_name) {
@@ -79,6 +80,8 @@ NodeOptions parse_node_options(int argc, char** argv, const std::string& default
       o.state_period_s = to_number(a, value());
     } else if (a == "--idle-timeout") {
       o.idle_timeout_s = to_number(a, value());
+    } else if (a == "--wait-for-subscribers") {
+      o.wait_for_subscribers = static_cast<int>(to_number(a, value()));
     } else if (a == "--node-name") {
       o.node_name = value();
     } else if (a == "--help" || a == "-h") {

@@ -19,6 +19,8 @@
 //   --state-period <s>                  predictor: /cargo/<k>/state period (0: every IMU sample)
 //   --idle-timeout <s>                  predictor: exit 2 after this long without input
 //   --node-name <name>                  ROS node / DDS participant name
+//   --wait-for-subscribers <n>          simulator: wait for n subscribers of /hull/imu (and one
+//                                       per pressure topic) before the first sample
 #pragma once
 
 #include <atomic>
@@ -46,6 +48,7 @@ struct NodeOptions {
   double state_period_s = 1.0;
   double idle_timeout_s = 0;
   std::string node_name;
+  int wait_for_subscribers = 0;
 };
 
 /// Parses argv; throws std::invalid_argument with the reason (unknown option, missing value).

@@ -164,7 +164,9 @@ void SimulatorApp::flush_pending(double t) {
   }
 }
 
-void SimulatorApp::sample_due(double t) {
+void SimulatorApp::sample_due(double t_sim) {
+  // The last coupling step may pass the duration: nothing is sampled beyond it.
+  const double t = std::min(t_sim, duration_);
   for (PressureChannel& c : pressure_) {
     while (c.next <= t + 1e-12) {
       sensors::PressureSample s;
@@ -187,9 +189,11 @@ void SimulatorApp::sample_due(double t) {
     while (next_truth_ <= t + 1e-12) next_truth_ += config_.truth_period_s;
   }
   if (config_.publish_clock && t + 1e-12 >= next_clock_) {
-    transport_.publish(transport::topics::clock(), msg::Clock{stamp(t)});
+    // The newest tick of the clock grid that the simulation has reached.
+    long tick = std::lround(std::floor((t + 1e-12) / config_.clock_period_s));
+    transport_.publish(transport::topics::clock(), msg::Clock{stamp(static_cast<double>(tick) * config_.clock_period_s)});
     ++stats_.clock_published;
-    while (next_clock_ <= t + 1e-12) next_clock_ += config_.clock_period_s;
+    next_clock_ = static_cast<double>(tick + 1) * config_.clock_period_s;
   }
   if (t + 1e-12 >= next_diagnostics_) {
     publish_diagnostics();
@@ -209,7 +213,7 @@ void SimulatorApp::step_to(double t) {
       // IMU samples at k / rate inside this coupling step, from the Hermite of the hull state.
       for (;;) {
         const double ts = static_cast<double>(imu_count_) * imu_->period();
-        if (ts > after.time + 1e-12) break;
+        if (ts > after.time + 1e-12 || ts > duration_ + 1e-12) break;
         dem::HoldKinematics k;
         hermite(before, after, ts, k.roll, k.roll_rate);
         k.roll_acceleration = before.roll_accel + (after.roll_accel - before.roll_accel) *
@@ -235,6 +239,13 @@ void SimulatorApp::step_to(double t) {
 
 int SimulatorApp::run(const std::atomic<bool>* stop) {
   using Clock = std::chrono::steady_clock;
+  if (config_.wait_for_subscribers > 0) {
+    const auto timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::duration<double>(config_.wait_timeout_s));
+    bool all = !imu_ || transport_.waitForSubscribers(imu_topic_.name, static_cast<std::size_t>(config_.wait_for_subscribers), timeout);
+    for (const PressureChannel& c : pressure_) all = all && transport_.waitForSubscribers(c.topic.name, 1, timeout);
+    if (!all) return 3;
+  }
   const auto start = Clock::now();
   const double slice = 0.01;  // [s] of simulated time between pacing checks
   while (!done() && !(stop && stop->load())) {

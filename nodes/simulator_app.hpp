@@ -49,6 +49,11 @@ struct SimulatorConfig {
   /// QoS of the sensor topics: kSensorData (default) or kReliable (tests, recording: no loss).
   transport::Qos sensor_qos = transport::Qos::kSensorData;
   std::string node_name = "holdwatch_simulator";
+  /// run(): before the first sample, wait until /hull/imu has this many matched subscribers and
+  /// each pressure topic at least one (ROS and DDS drop what a fresh publisher sends before a
+  /// subscriber has connected); 0 = do not wait.
+  int wait_for_subscribers = 0;
+  double wait_timeout_s = 20;
 };
 
 struct SimulatorStats {
@@ -70,7 +75,8 @@ class SimulatorApp {
   /// Advances the simulation to `t` [s] (at most the duration) and publishes everything due.
   void step_to(double t);
   /// Runs to the duration, paced as configured; returns early when `stop` becomes true.
-  /// Returns 0 on a normal end (a capsize included: it is reported), 1 when the state failed.
+  /// Returns 0 on a normal end (a capsize included: it is reported), 1 when the state failed,
+  /// 3 when the subscribers it was told to wait for did not appear.
   int run(const std::atomic<bool>* stop = nullptr);
 
   /// Publishes the samples still waiting out their latency and a last diagnostics message.

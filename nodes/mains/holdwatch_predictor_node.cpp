@@ -1,5 +1,6 @@
 // The predictor node: PredictorApp on the transport named by --transport (see
 // nodes/node_options.hpp). With --transport inprocess it runs the whole in-process voyage.
+#include <chrono>
 #include <cstdio>
 #include <stdexcept>
 
@@ -29,6 +30,8 @@ static int predictor_main(int argc, char** argv) {
   auto transport = hn::make_node_transport(o);
   hn::PredictorApp app(*transport, *scene.predictor, c);
   const int status = app.run(&hn::stop_requested(), o.idle_timeout_s);
+  // Reliable writers (DDS) deliver what is in flight before the endpoint goes away.
+  transport->spinFor(std::chrono::milliseconds(500));
   const hn::PredictorAppStats& s = app.stats();
   std::fprintf(stderr, "holdwatch_predictor: model time %.2f s, IMU %llu received %llu accepted, pressure %llu, "
                "%llu states, %llu warnings, %llu forecasts\n", app.time(),

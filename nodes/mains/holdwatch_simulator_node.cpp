@@ -24,6 +24,7 @@ static int simulator_main(int argc, char** argv) {
   c.real_time = o.real_time;
   c.rate = o.rate;
   c.node_name = o.node_name;
+  c.wait_for_subscribers = o.wait_for_subscribers;
   c.sensor_qos = o.reliable_sensors ? holdwatch::nodes::transport::Qos::kReliable
                                     : holdwatch::nodes::transport::Qos::kSensorData;
   // Live without sim time: stamps are Unix time from the start of the run.
@@ -33,6 +34,8 @@ static int simulator_main(int argc, char** argv) {
   }
   hn::SimulatorApp app(*transport, scene, c);
   const int status = app.run(&hn::stop_requested());
+  // Reliable writers (DDS) deliver what is in flight before the endpoint goes away.
+  transport->spinFor(std::chrono::milliseconds(500));
   std::fprintf(stderr, "holdwatch_simulator: %.2f s simulated in %.2f s wall, %llu IMU, %llu pressure samples\n",
                app.time(), app.stats().wall_seconds, static_cast<unsigned long long>(app.stats().imu_published),
                static_cast<unsigned long long>(app.stats().pressure_published));

@@ -51,3 +51,17 @@ add_test(NAME msgs_consistency COMMAND /usr/bin/python3 ${consistency} ${PROJECT
 add_test(NAME msgs_consistency_detects_mismatches
          COMMAND /usr/bin/python3 ${consistency} --self-test ${PROJECT_SOURCE_DIR}/msgs)
 set_tests_properties(msgs_consistency msgs_consistency_detects_mismatches PROPERTIES LABELS nodes)
+
+# The node apps in-process (voyage, conversions, bad input) and the node processes over each
+# real transport (tests/nodes/node_processes_test.cpp, compiled once per transport).
+holdwatch_nodes_test(test_nodes_apps SOURCES apps_test.cpp LIBS holdwatch_nodes)
+foreach(backend ros lcm dds)
+  if(TARGET holdwatch_transport_${backend})
+    holdwatch_nodes_test(test_nodes_processes_${backend} SOURCES node_processes_test.cpp LIBS holdwatch_nodes)
+    target_compile_definitions(test_nodes_processes_${backend} PRIVATE
+      HOLDWATCH_TEST_TRANSPORT="${backend}"
+      HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
+      HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
+    add_dependencies(test_nodes_processes_${backend} holdwatch_simulator_node holdwatch_predictor_node)
+  endif()
+endforeach()

@@ -102,7 +102,9 @@ Latencies measure(tr::Transport& t, double seconds) {
   const auto start = std::chrono::steady_clock::now();
   const int n = static_cast<int>(seconds * 100);
   for (int i = 0; i < n; ++i) {
-    std::this_thread::sleep_until(start + std::chrono::milliseconds(10 * i));
+    // Spin while waiting for the next sample time, so a state is timed when it arrives.
+    const auto due = start + std::chrono::milliseconds(10 * i);
+    while (std::chrono::steady_clock::now() < due) t.spinFor(std::chrono::microseconds(200));
     msg::Imu m;
     m.header.stamp_ns = unix_ns();
     m.header.frame_id = "imu_link";
@@ -114,7 +116,6 @@ Latencies measure(tr::Transport& t, double seconds) {
     sent[m.header.stamp_ns] = std::chrono::steady_clock::now();
     t.publish(topic, m);
     ++out.sent;
-    t.spinOnce();
   }
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
   while (std::chrono::steady_clock::now() < end) t.spinFor(std::chrono::milliseconds(10));

@@ -14,6 +14,8 @@ void usage(std::ostream& out) {
          "  run <scene.yaml> [--out DIR] [--set key.path=value]...  run a scene, write\n"
          "        DIR/timeseries.csv, DIR/plot.png and DIR/snapshots/\n"
          "  validate <scene.yaml> [--set key.path=value]...         check a scene without running\n"
+         "  voyage [scene.yaml] [--out DIR] [--duration S]          simulated voyage with the predictor\n"
+         "        in-process: warnings as they come, then a report (default scene S1)\n"
          "  report v1|v2|v3|v6 [--out DIR] [--duration S]           validation reports (CSV + plot)\n"
          "  bench error [--duration S] [--out DIR]                  error against run time, every fidelity level\n"
          "  bench forecast [--history S]                            nowcast and forecast speed on S1\n"
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
   if (command == "validate") return holdwatch::cli::validate_command(args);
   if (command == "report") return holdwatch::cli::report_command(args);
   if (command == "bench") return holdwatch::cli::bench_command(args);
+  if (command == "voyage") return holdwatch::cli::voyage_command(args);
   std::cerr << "holdwatch: unknown command '" << command << "'\n";
   usage(std::cerr);
   return 1;

@@ -5,6 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 out=${1:-out/demo}
-./build/cli/holdwatch run launch_configs/scenes/v1_sway_1024.yaml --out "$out" \
-  --set time.duration_s=20 --set time.snapshot_interval_s=10
-echo "report: $out/timeseries.csv, $out/plot.png, $out/snapshots/"
+# The simulated S1 voyage (Supramax, nickel ore, hold 3 above its TML, Hs 5 m beam seas) with the
+# predictor in-process: its warnings print as they come, then the report is written to $out.
+./build/cli/holdwatch voyage launch_configs/scenes/s1_supramax_liquefaction.yaml --out "$out" \
+  --duration "${HOLDWATCH_DEMO_DURATION:-240}"

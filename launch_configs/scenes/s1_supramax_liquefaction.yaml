@@ -56,13 +56,27 @@ liquefaction:
   stress_filter_time_s: 0.5
   initial_porosity: 0.68
   ubcsand: {k_g_p: 10.0, secondary_factor: 1.0, reversal_factor: 0.0, reversal_tolerance: 0.05}
+# Simulated sensors (physics.md 6): a hull IMU at 50 Hz and three pore-pressure transducers at
+# the positions the predictor knows (assumed: 2 m above the inner bottom, on the centreline and
+# towards the starboard hopper), 2 Hz, 200 Pa noise.
+sensors:
+  imu: {rate_hz: 50, latency_s: 0.005, seed: 101}
+  pore_pressure:
+    - {hold: 1, index: 0, y_m: 0.0, z_m: -6.8, radius_m: 1.5, rate_hz: 2, noise_pa: 200, seed: 201}
+    - {hold: 1, index: 1, y_m: -6.0, z_m: -6.8, radius_m: 1.5, rate_hz: 2, noise_pa: 200, seed: 204}
+    - {hold: 3, index: 0, y_m: 0.0, z_m: -6.8, radius_m: 1.5, rate_hz: 2, noise_pa: 200, seed: 202}
+    - {hold: 3, index: 1, y_m: -6.0, z_m: -6.8, radius_m: 1.5, rate_hz: 2, noise_pa: 200, seed: 203}
 predictor:
   holds: [1, 3]                 # monitored holds (hold 3 is the wet one; hold 1 a dry reference)
   model: {particle_count: 64, liquefaction_interval_steps: 5}
   pressure_sensors:             # transducers installed on the centreline, 2 m above the inner bottom
     - {hold: 1, index: 0, y_m: 0.0, z_m: -6.8, radius_m: 2.0}
+    - {hold: 1, index: 1, y_m: -6.0, z_m: -6.8, radius_m: 2.0}
     - {hold: 3, index: 0, y_m: 0.0, z_m: -6.8, radius_m: 2.0}
     - {hold: 3, index: 1, y_m: -6.0, z_m: -6.8, radius_m: 2.0}
+  # Strong nudging (assumed, tuned on this scene): the coarse model's own compaction rate differs
+  # from the full model's (bench error), so the readings are followed closely.
+  assimilation: {time_constant_s: 5, max_saturation_step: 0.05}
   forecast: {horizon_s: 120, period_s: 30, members: 8, threads: 2, seed: 1}
   alerts: {onset_fraction: 0.05, liquefied_fraction: 0.5, heel_limit_deg: 12}
 time: {duration_s: 600, output_interval_s: 0.5}

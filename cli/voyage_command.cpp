@@ -1,0 +1,174 @@
+// `holdwatch voyage`: the README's main job. The simulator and the predictor run on one
+// in-process bus over a ship scene (S1 by default); each warning is printed as it is published;
+// afterwards a short report: truth against nowcast against forecast, the warnings on the
+// timeline, the lead time of the first warning, and a quick error-against-run-time table.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "cli/commands.hpp"
+#include "cli/error_report.hpp"
+#include "nodes/voyage.hpp"
+#include "scene/scene.hpp"
+
+namespace holdwatch::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nodes::msg::toSeconds;
+
+void write_report(const fs::path& dir, const nodes::VoyageResult& r, const scene::Scene& s) {
+  {
+    std::ofstream f(dir / "truth.csv");
+    f << "t_s,roll_rad,heel_rad";
+    const std::size_t holds = r.truth.empty() ? 0 : r.truth.front().holds.size();
+    for (std::size_t k = 0; k < holds; ++k) f << ",hold" << k + 1 << "_liquefied_fraction";
+    f << "\n";
+    for (const auto& t : r.truth) {
+      f << toSeconds(t.header.stamp_ns) << "," << t.roll_rad << "," << t.heel_rad;
+      for (const auto& h : t.holds) f << "," << h.liquefied_fraction;
+      f << "\n";
+    }
+  }
+  {
+    std::ofstream f(dir / "nowcast.csv");
+    f << "t_s,hold,liquefied_fraction,mean_saturation,cog_shift_y_m,cargo_moment_nm\n";
+    for (const auto& hold : r.states) {
+      for (const auto& st : hold) {
+        f << toSeconds(st.header.stamp_ns) << "," << st.hold_index << "," << st.liquefied_fraction << ","
+          << st.mean_saturation << "," << st.cog_shift_y_m << "," << st.cargo_moment_nm << "\n";
+      }
+      f << "\n\n";  // one gnuplot data block per hold
+    }
+  }
+  {
+    std::ofstream f(dir / "forecast.csv");
+    f << "start_s,t_s,liquefied_p10,liquefied_p50,liquefied_p90,heel_p50_rad\n";
+    for (const auto& fc : r.forecasts) {
+      const double t0 = toSeconds(fc.header.stamp_ns);
+      for (std::size_t k = 0; k < fc.times_s.size(); ++k) {
+        f << t0 << "," << t0 + fc.times_s[k] << "," << fc.liquefied_fraction_p10[k] << "," << fc.liquefied_fraction_p50[k]
+          << "," << fc.liquefied_fraction_p90[k] << "," << fc.heel_angle_rad_p50[k] << "\n";
+      }
+      f << "\n";
+    }
+  }
+  {
+    std::ofstream f(dir / "warnings.csv");
+    f << "t_s,priority,state,alert_id,instance,revision,text,cause\n";
+    for (const auto& w : r.warnings) {
+      f << toSeconds(w.header.stamp_ns) << "," << static_cast<int>(w.priority) << "," << static_cast<int>(w.state) << ","
+        << w.alert_id << "," << w.instance << "," << w.revision << ",\"" << w.text << "\",\"" << w.cause << "\"\n";
+    }
+  }
+  const fs::path gp = dir / "voyage.gp";
+  std::ofstream g(gp);
+  g << "set datafile separator ','\nset terminal png size 1100,900\nset output '" << (dir / "voyage.png").string()
+    << "'\nset termoption noenhanced\nset grid\nset key outside right\nset multiplot layout 3,1 title '"
+    << s.name << ": truth, nowcast, forecast and warnings'\n"
+    << "set title 'liquefied fraction'\nset ylabel '-'\nset yrange [0:1.05]\nplot ";
+  const std::size_t holds = r.truth.empty() ? 0 : r.truth.front().holds.size();
+  for (std::size_t k = 0; k < holds; ++k) {
+    g << (k ? ", " : "") << "'" << (dir / "truth.csv").string() << "' using 1:" << 4 + k << " with lines dt 2 title 'truth hold "
+      << k + 1 << "'";
+  }
+  for (std::size_t h = 0; h < r.states.size(); ++h) {
+    const int hold = r.states[h].empty() ? 0 : r.states[h].front().hold_index;
+    g << ", '" << (dir / "nowcast.csv").string() << "' index " << h << " using 1:3 with lines lw 2 title 'nowcast hold " << hold << "'";
+  }
+  g << ", '" << (dir / "forecast.csv").string() << "' using 2:4 with points pt 7 ps 0.4 title 'forecast p50 (worst hold)'\n";
+  g << "set title 'roll and heel (truth)'\nset ylabel 'deg'\nset yrange [*:*]\nplot '" << (dir / "truth.csv").string()
+    << "' using 1:($2*57.2958) with lines title 'roll', '' using 1:($3*57.2958) with lines lw 2 title 'mean heel'\n";
+  g << "set title 'warnings (1 caution, 2 warning, 3 alarm; state 0 normal)'\nset ylabel 'priority'\nset yrange [0:3.5]\n"
+    << "plot '" << (dir / "warnings.csv").string() << "' using 1:($3>0?$2:0) with impulses lw 2 title 'published'\n";
+  g << "unset multiplot\n";
+  g.close();
+  if (std::system(("gnuplot '" + gp.string() + "' 2>/dev/null").c_str()) != 0) std::cerr << "warning: gnuplot failed\n";
+}
+
+}  // namespace
+
+int voyage_command(const Args& args) {
+  try {
+    std::string file = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes/s1_supramax_liquefaction.yaml";
+    std::string out = "out/voyage";
+    double duration = 0;
+    bool error_table = true;
+    std::vector<scene::Override> overrides;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      if (args[i] == "--out" && i + 1 < args.size()) out = args[++i];
+      else if (args[i] == "--duration" && i + 1 < args.size()) duration = std::stod(args[++i]);
+      else if (args[i] == "--set" && i + 1 < args.size()) overrides.push_back(scene::parse_override(args[++i]));
+      else if (args[i] == "--no-error-table") error_table = false;
+      else if (!args[i].empty() && args[i][0] != '-') file = args[i];
+      else throw std::invalid_argument("unknown option " + args[i]);
+    }
+    const scene::Scene s = scene::load_scene(file, overrides);
+    const fs::path dir(out);
+    fs::create_directories(dir);
+    nodes::VoyageConfig config;
+    config.duration_s = duration;
+    std::printf("holdwatch voyage: %s, %.0f s simulated, predictor in-process\n", s.name.c_str(),
+                duration > 0 ? duration : s.cargo->time.duration);
+    // The predictor republishes active alerts cyclically; print each alert revision once.
+    std::map<std::pair<int, int>, int> printed;
+    const nodes::VoyageResult r = nodes::run_voyage(s, config, [&printed](const nodes::msg::StabilityWarning& w) {
+      const auto key = std::make_pair(w.alert_id, w.instance);
+      const auto it = printed.find(key);
+      if (it != printed.end() && it->second == w.revision) return;
+      printed[key] = w.revision;
+      std::printf("  %s\n", nodes::describe(w).c_str());
+      std::fflush(stdout);
+    });
+    write_report(dir, r, s);
+    // Lead time: first warning or alarm of each monitored hold against the truth crossing 50 %.
+    std::printf("voyage: %.0f s simulated in %.1f s wall (%.1fx real time)%s\n", r.duration_s, r.wall_seconds,
+                r.duration_s / std::max(r.wall_seconds, 1e-9), r.capsized ? ", the ship CAPSIZED" : "");
+    std::map<int, double> truth50;
+    for (const auto& t : r.truth) {
+      for (std::size_t k = 0; k < t.holds.size(); ++k) {
+        const int hold = static_cast<int>(k) + 1;
+        if (!truth50.count(hold) && t.holds[k].liquefied_fraction >= 0.5) truth50[hold] = toSeconds(t.header.stamp_ns);
+      }
+    }
+    std::map<int, double> first_warning;
+    for (const auto& w : r.warnings) {
+      const bool liquefaction = w.alert_id >= 9101 && w.alert_id <= 9103;
+      if (liquefaction && w.priority != nodes::msg::AlertPriority::kCaution &&
+          w.state != nodes::msg::AlertState::kNormal && !first_warning.count(w.instance)) {
+        first_warning[w.instance] = toSeconds(w.header.stamp_ns);
+      }
+    }
+    for (const auto& [hold, t] : truth50) {
+      if (first_warning.count(hold)) {
+        std::printf("hold %d: truth 50 %% liquefied at %.1f s; first liquefaction warning at %.1f s: lead time %+.1f s\n",
+                    hold, t, first_warning[hold], t - first_warning[hold]);
+      } else {
+        std::printf("hold %d: truth 50 %% liquefied at %.1f s; no liquefaction warning\n", hold, t);
+      }
+    }
+    std::printf("report: %s/voyage.png, truth.csv, nowcast.csv, forecast.csv, warnings.csv\n", out.c_str());
+    if (error_table) {
+      ErrorReportOptions o;
+      o.scenes_dir = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes";
+      o.duration = 90;
+      o.levels = {{"full_256", 256, 0.0, 1, 1, false}, {"reduced_64 (default)", 64, 0.7, 5, 1, true},
+                  {"reduced_32", 32, 0.7, 5, 1, false}};
+      std::printf("error against run time (quick: 90 s of S1 hold 3, one seed; `holdwatch bench error` for the full ladder):\n");
+      std::printf("  %-22s %6s %8s %8s %10s %10s\n", "level", "disks", "wall_s", "rt_x", "liq_rms", "t50_err_s");
+      for (const FidelityResult& fr : error_report(o)) {
+        std::printf("  %-22s %6d %8.2f %8.1f %10.4f %10.1f\n", fr.level.name.c_str(), fr.level.particles, fr.wall_seconds,
+                    fr.real_time_factor, fr.liquefied_rms_error, fr.t50_error);
+      }
+    }
+    return r.capsized ? 3 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "holdwatch voyage: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace holdwatch::cli

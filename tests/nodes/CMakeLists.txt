@@ -21,12 +21,18 @@ add_dependencies(holdwatch_test_pubsub holdwatch_transport_peer)
 holdwatch_project_target(holdwatch_test_pubsub)
 
 function(holdwatch_nodes_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} holdwatch_test_pubsub GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HOLDWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   holdwatch_project_target(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS nodes)
+  if(T_SERIAL)
+    # Separate processes exchanging 100 Hz data over real middleware: run alone, so that the
+    # rest of the suite's load cannot starve them (timing is not what these tests check).
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS nodes RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS nodes)
+  endif()
 endfunction()
 
 holdwatch_nodes_test(test_nodes
@@ -61,7 +67,7 @@ endif()
 holdwatch_nodes_test(test_nodes_apps SOURCES apps_test.cpp LIBS holdwatch_nodes)
 foreach(backend ros lcm dds)
   if(TARGET holdwatch_transport_${backend})
-    holdwatch_nodes_test(test_nodes_processes_${backend} SOURCES node_processes_test.cpp LIBS holdwatch_nodes)
+    holdwatch_nodes_test(test_nodes_processes_${backend} SERIAL SOURCES node_processes_test.cpp LIBS holdwatch_nodes)
     target_compile_definitions(test_nodes_processes_${backend} PRIVATE
       HOLDWATCH_TEST_TRANSPORT="${backend}"
       HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"

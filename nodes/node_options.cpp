@@ -42,6 +42,9 @@ NodeOptions parse_node_options(int argc, char** argv, const std::string& default
   o.node_name = default_node_name;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    // ROS remappings and special names added by roslaunch (__name:=..., __log:=..., a:=b) are
+    // for ros::init, not for us.
+    if (a.find(":=") != std::string::npos) continue;
     const auto value = [&]() -> std::string {
       if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
       return argv[++i];

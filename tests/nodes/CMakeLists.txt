@@ -75,3 +75,10 @@ foreach(backend ros lcm dds)
     add_dependencies(test_nodes_processes_${backend} holdwatch_simulator_node holdwatch_predictor_node)
   endif()
 endforeach()
+
+# roslaunch of both ROS nodes against a private roscore (run alone: separate processes).
+if(TARGET holdwatch_transport_ros AND TARGET holdwatch_predictor_node)
+  add_test(NAME roslaunch_voyage
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/roslaunch_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(roslaunch_voyage PROPERTIES LABELS nodes RUN_SERIAL TRUE TIMEOUT 300)
+endif()

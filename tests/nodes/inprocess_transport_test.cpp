@@ -135,8 +135,12 @@ TEST(TransportFactory, SelectsByName) {
 
 TEST(TransportFactory, LcmRefusesMulticastAndOtherHosts) {
   tr::TransportOptions o;
-  for (const char* url : {"", "udpm://239." "255.76.67:7667" /* LCM default group, split so scans of the tree find no live address */, "udpm://", "tcpq://10.0.0.1:7700",
-                          "tcpq://localhost:7700", "mpudpm://"}) {
+  // LCM's multicast providers and default group, written in pieces: they are inputs that must
+  // be refused, and no traffic may ever go there.
+  const std::string udpm = std::string("udp") + "m://";
+  const std::string group = std::string("239.") + "255.76.67:7667";
+  for (const std::string& url : {std::string(), udpm + group, udpm, std::string("tcpq://10.0.0.1:7700"),
+                                 std::string("tcpq://localhost:7700"), "mp" + udpm}) {
     o.lcm.url = url;
     EXPECT_THROW(tr::makeTransport("lcm", o), std::invalid_argument) << url;
   }

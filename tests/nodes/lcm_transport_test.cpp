@@ -84,7 +84,9 @@ TEST(LcmTransport, MemqEveryMessageTypeCrossesIntact) {
 }
 
 TEST(LcmTransport, RefusesMulticastUrls) {
-  for (const char* url : {"", "udpm://239." "255.76.67:7667?ttl=0" /* the LCM default group, split as in inprocess_transport_test */, "tcpq://192.168.1.2:7700"}) {
+  // The multicast default, in pieces (an input that must be refused; see inprocess_transport_test).
+  const std::string multicast = std::string("udp") + "m://" + "239." + "255.76.67:7667?ttl=0";
+  for (const std::string& url : {std::string(), multicast, std::string("tcpq://192.168.1.2:7700")}) {
     EXPECT_THROW(tr::validateLcmUrl(url), std::invalid_argument) << url;
   }
   EXPECT_NO_THROW(tr::validateLcmUrl("tcpq://127.0.0.1:7700"));

@@ -2,6 +2,7 @@
 #   holdwatch_nodes: the apps (nodes/*.cpp) + every transport through the factory. While there
 #   are no app sources yet it is an INTERFACE library carrying the same dependencies.
 add_subdirectory(transport)
+add_subdirectory(bag)  # bag record/replay (nodes/bag/CMakeLists.txt)
 
 file(GLOB NODES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NODES_SOURCES)

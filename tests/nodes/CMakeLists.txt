@@ -51,3 +51,4 @@ add_test(NAME msgs_consistency COMMAND /usr/bin/python3 ${consistency} ${PROJECT
 add_test(NAME msgs_consistency_detects_mismatches
          COMMAND /usr/bin/python3 ${consistency} --self-test ${PROJECT_SOURCE_DIR}/msgs)
 set_tests_properties(msgs_consistency msgs_consistency_detects_mismatches PROPERTIES LABELS nodes)
+add_subdirectory(bag)  # bag record/replay tests (tests/nodes/bag/)

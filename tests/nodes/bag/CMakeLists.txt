@@ -1,0 +1,22 @@
+# tests/nodes/bag mirrors nodes/bag/: bag and LCM log writing and reading, damaged and foreign
+# recordings, the recording transport.
+if(NOT TARGET holdwatch_bag)
+  return()
+endif()
+
+set(bag_test_sources rosbag_io_test.cpp rosbag_errors_test.cpp foreign_bag_test.cpp
+                     recording_transport_test.cpp)
+if(TARGET holdwatch_msgs_lcm)
+  list(APPEND bag_test_sources lcm_log_test.cpp)
+endif()
+add_library(holdwatch_test_foreign_bag STATIC foreign_bag.cpp)
+target_include_directories(holdwatch_test_foreign_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(holdwatch_test_foreign_bag SYSTEM PUBLIC ${HOLDWATCH_ROSBAG_INCLUDE_DIRS})
+target_link_libraries(holdwatch_test_foreign_bag PUBLIC holdwatch_msgs_ros ${HOLDWATCH_ROSBAG_LIBRARIES})
+holdwatch_project_target(holdwatch_test_foreign_bag)
+
+holdwatch_nodes_test(test_nodes_bag SOURCES ${bag_test_sources}
+  LIBS holdwatch_bag holdwatch_test_foreign_bag holdwatch_transport GTest::gmock)
+if(TARGET holdwatch_msgs_lcm)
+  target_link_libraries(test_nodes_bag PRIVATE holdwatch_msgs_lcm)
+endif()

@@ -2,6 +2,7 @@
 #include <cstring>
 #include <iostream>
 
+#include "cli/bag_commands.hpp"
 #include "cli/commands.hpp"
 #include "cli/error_report.hpp"
 #include "cli/validation_reports.hpp"
@@ -17,7 +18,14 @@ void usage(std::ostream& out) {
          "  report v1|v2|v3|v6 [--out DIR] [--duration S]           validation reports (CSV + plot)\n"
          "  bench error [--duration S] [--out DIR]                  error against run time, every fidelity level\n"
          "  bench forecast [--history S]                            nowcast and forecast speed on S1\n"
-         "  bench stability [--quick]                               stiff and extreme cases: stable / refused / failed\n";
+         "  bench stability [--quick]                               stiff and extreme cases: stable / refused / failed\n"
+         "  bench replay [--bag FILE | --scene S --duration S]      replay speed against real time (default 1 h of T1)\n"
+         "  simulate <scene.yaml> [--record FILE] [--duration S] [--real-time | --rate R] [--set k=v]...\n"
+         "        a voyage (simulator + predictor in-process, warnings printed); with --record the\n"
+         "        simulator's topics and the scene go straight into a bag (.bag) or LCM log (.lcmlog)\n"
+         "  replay <bag|lcmlog> --out DIR [--scene FILE] [--set k=v]... [--rate R] [--topic-map FROM=TO]...\n"
+         "        the predictor over a recording, deterministic: DIR/predictor.bag, replay.csv,\n"
+         "        warnings.csv, report.txt, replay.png\n";
 }
 
 }  // namespace
@@ -32,6 +40,9 @@ int main(int argc, char** argv) {
   if (command == "run") return holdwatch::cli::run_command(args);
   if (command == "validate") return holdwatch::cli::validate_command(args);
   if (command == "report") return holdwatch::cli::report_command(args);
+  if (command == "simulate") return holdwatch::cli::simulate_command(args);
+  if (command == "replay") return holdwatch::cli::replay_command(args);
+  if (command == "bench" && !args.empty() && args[0] == "replay") return holdwatch::cli::bench_replay_command(holdwatch::cli::Args(args.begin() + 1, args.end()));
   if (command == "bench") return holdwatch::cli::bench_command(args);
   std::cerr << "holdwatch: unknown command '" << command << "'\n";
   usage(std::cerr);

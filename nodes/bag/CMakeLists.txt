@@ -46,3 +46,12 @@ if(TARGET holdwatch_msgs_lcm)
   target_compile_definitions(holdwatch_bag PUBLIC HOLDWATCH_BAG_HAVE_LCM=1)
 endif()
 holdwatch_project_target(holdwatch_bag)
+
+# holdwatch_bag_apps: the node apps over bags: recordVoyage() (SimulatorApp -> bag) and
+# replayRecording() (bag -> PredictorApp, deterministic).
+add_library(holdwatch_bag_apps STATIC record.cpp replay.cpp)
+target_link_libraries(holdwatch_bag_apps PUBLIC holdwatch_bag holdwatch_nodes)
+if(TARGET holdwatch_msgs_lcm)
+  target_compile_definitions(holdwatch_bag_apps PRIVATE HOLDWATCH_BAG_HAVE_LCM=1)
+endif()
+holdwatch_project_target(holdwatch_bag_apps)

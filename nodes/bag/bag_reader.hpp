@@ -51,6 +51,9 @@ class BagReader {
   virtual const ReadStats& stats() const = 0;
   virtual const std::string& path() const = 0;
   virtual std::string format() const = 0;  // "rosbag" or "lcm"
+  // Record time of the earliest and the latest message [ns].
+  virtual msg::TimeNs beginTime() const = 0;
+  virtual msg::TimeNs endTime() const = 0;
 
  protected:
   BagReader() = default;

@@ -246,7 +246,12 @@ LcmLogReader::LcmLogReader(const std::string& path, const ReaderOptions& options
   std::map<std::string, TopicSummary> by_topic;
   std::map<std::string, std::string> mapped_from;
   Event e;
+  bool first = true;
   while (readEvent(in_, e)) {
+    const msg::TimeNs t = e.timestamp_us * 1000;
+    begin_ns_ = first ? t : std::min(begin_ns_, t);
+    end_ns_ = first ? t : std::max(end_ns_, t);
+    first = false;
     auto k = kinds_.find(e.channel);
     if (k == kinds_.end()) {
       const std::string mapped = tracker_.mapped(e.channel);

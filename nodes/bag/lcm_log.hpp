@@ -63,6 +63,8 @@ class LcmLogReader final : public BagReader {
   const ReadStats& stats() const override { return stats_; }
   const std::string& path() const override { return path_; }
   std::string format() const override { return "lcm"; }
+  msg::TimeNs beginTime() const override { return begin_ns_; }  // from the scan
+  msg::TimeNs endTime() const override { return end_ns_; }
 
  private:
   struct Event {
@@ -82,6 +84,7 @@ class LcmLogReader final : public BagReader {
   std::optional<std::string> scene_;
   std::vector<TopicSummary> topics_;
   ReadStats stats_;
+  msg::TimeNs begin_ns_ = 0, end_ns_ = 0;
 };
 
 }  // namespace holdwatch::nodes::bag

@@ -27,9 +27,8 @@ class RosBagReader final : public BagReader {
   const std::string& path() const override { return path_; }
   std::string format() const override { return "rosbag"; }
 
-  // Record time of the first and last message [ns] (from the index).
-  msg::TimeNs beginTime() const { return begin_ns_; }
-  msg::TimeNs endTime() const { return end_ns_; }
+  msg::TimeNs beginTime() const override { return begin_ns_; }  // from the index
+  msg::TimeNs endTime() const override { return end_ns_; }
 
  private:
   struct Impl;

@@ -20,3 +20,7 @@ holdwatch_nodes_test(test_nodes_bag SOURCES ${bag_test_sources}
 if(TARGET holdwatch_msgs_lcm)
   target_link_libraries(test_nodes_bag PRIVATE holdwatch_msgs_lcm)
 endif()
+
+# Recording and replaying voyages (the node apps, the replay command).
+holdwatch_nodes_test(test_nodes_bag_replay SOURCES replay_test.cpp
+  LIBS holdwatch_bag_apps holdwatch_cli_lib holdwatch_test_foreign_bag GTest::gmock)

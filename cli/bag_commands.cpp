@@ -282,6 +282,8 @@ int simulate_command(const Args& args) {
       } else if (w.take("--clock-period", &v)) {
         ro.clock_period_s = number("--clock-period", v);
         if (ro.clock_period_s <= 0) throw std::invalid_argument("--clock-period must be > 0");
+      } else if (w.take("--keep-wall-times")) {
+        ro.drop_wall_times = false;
       } else if (w.take("--quiet")) {
         quiet = true;
       } else if (scene_file.empty()) {

@@ -22,7 +22,8 @@ void usage(std::ostream& out) {
          "  bench replay [--bag FILE | --scene S --duration S]      replay speed against real time (default 1 h of T1)\n"
          "  simulate <scene.yaml> [--record FILE] [--duration S] [--real-time | --rate R] [--set k=v]...\n"
          "        a voyage (simulator + predictor in-process, warnings printed); with --record the\n"
-         "        simulator's topics and the scene go straight into a bag (.bag) or LCM log (.lcmlog)\n"
+         "        simulator's topics and the scene go straight into a bag (.bag) or LCM log (.lcmlog);\n"
+         "        the same scene records to the same bytes (--keep-wall-times: keep the wall times)\n"
          "  replay <bag|lcmlog> --out DIR [--scene FILE] [--set k=v]... [--rate R] [--topic-map FROM=TO]...\n"
          "        the predictor over a recording, deterministic: DIR/predictor.bag, replay.csv,\n"
          "        warnings.csv, report.txt, replay.png\n";

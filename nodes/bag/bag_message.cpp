@@ -103,6 +103,20 @@ msg::TimeNs stampOf(const AnyMessage& m) {
       m);
 }
 
+msg::DiagnosticArray withoutWallTimes(msg::DiagnosticArray d) {
+  auto ends = [](const std::string& k, const std::string& suffix) {
+    return k.size() >= suffix.size() && k.compare(k.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  for (auto& s : d.status) {
+    std::vector<msg::KeyValue> kept;
+    for (auto& kv : s.values) {
+      if (!ends(kv.key, "wall_s") && kv.key != "real_time_factor") kept.push_back(std::move(kv));
+    }
+    s.values = std::move(kept);
+  }
+  return d;
+}
+
 void addTopicMapping(TopicMap& map, const std::string& from_eq_to) {
   const auto eq = from_eq_to.find('=');
   if (eq == std::string::npos) {

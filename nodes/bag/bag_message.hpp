@@ -75,6 +75,12 @@ struct BagMessage {
   AnyMessage message;
 };
 
+// Removes the wall-clock measurements from every status of a /diagnostics message: keys ending in
+// "wall_s" (wall_s, processing_wall_s, forecast_wall_s) and "real_time_factor". They depend on the
+// machine and its load, so recordings and replays that must be the same bytes every run leave them
+// out.
+msg::DiagnosticArray withoutWallTimes(msg::DiagnosticArray d);
+
 // Every error a reader or writer reports: the file and what is wrong with it, in words.
 class BagError : public std::runtime_error {
  public:

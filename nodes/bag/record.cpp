@@ -35,7 +35,9 @@ RecordResult recordVoyage(const scene::Scene& scene, const std::string& scene_te
     sink = std::make_unique<RosBagWriter>(path, wo);
   }
   sink->writeScene(scene_text);
-  RecordingTransport transport(*sink);
+  RecordingOptions rec;
+  rec.drop_wall_times = options.drop_wall_times;
+  RecordingTransport transport(*sink, nullptr, rec);
   SimulatorConfig sc;
   sc.duration_s = options.duration_s;
   sc.real_time = options.real_time;

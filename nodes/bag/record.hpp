@@ -21,6 +21,9 @@ struct RecordOptions {
   double clock_period_s = 0.1;  // /clock tick [s] (a bag needs no more)
   double truth_period_s = 0.1;  // /truth/state period [s]
   Compression compression = Compression::kLz4;  // rosbag only
+  // Leave the simulator's wall-clock measurements out of the recorded /diagnostics
+  // (withoutWallTimes()), so that a scene always records to the same bytes.
+  bool drop_wall_times = true;
 };
 
 struct RecordResult {

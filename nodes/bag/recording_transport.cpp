@@ -38,16 +38,26 @@ tr::TransportStats RecordingTransport::stats() const {
 }
 
 template <class M>
+void RecordingTransport::record(const std::string& topic, const M& m) {
+  if constexpr (std::is_same_v<M, msg::DiagnosticArray>) {
+    if (options_.drop_wall_times) {
+      sink_.write(topic, withoutWallTimes(m));
+      ++recorded_;
+      return;
+    }
+  }
+  sink_.write(topic, m);
+  ++recorded_;
+}
+
+template <class M>
 void RecordingTransport::advertiseT(const std::string& topic, Qos qos) {
   if (inner_) inner_->advertise(tr::Topic<M>{topic, qos});
 }
 
 template <class M>
 void RecordingTransport::publishT(const std::string& topic, Qos qos, const M& m) {
-  if (options_.record_published) {
-    sink_.write(topic, m);
-    ++recorded_;
-  }
+  if (options_.record_published) record(topic, m);
   if (inner_) inner_->publish(tr::Topic<M>{topic, qos}, m);
 }
 
@@ -62,8 +72,7 @@ void RecordingTransport::subscribeT(const std::string& topic, Qos qos, Callback<
     return;
   }
   inner_->subscribe(tr::Topic<M>{topic, qos}, [this, topic, cb = std::move(cb)](const M& m) {
-    sink_.write(topic, m);
-    ++recorded_;
+    record(topic, m);
     cb(m);
   });
 }

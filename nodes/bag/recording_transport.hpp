@@ -29,6 +29,9 @@ namespace holdwatch::nodes::bag {
 struct RecordingOptions {
   bool record_published = true;
   bool record_received = false;  // also what the subscriptions receive (inner transport only)
+  // Record /diagnostics withoutWallTimes() (what is delivered is unchanged): recordings of one
+  // scene are then the same bytes every run.
+  bool drop_wall_times = false;
 };
 
 class RecordingTransport final : public transport::Transport {
@@ -50,6 +53,8 @@ class RecordingTransport final : public transport::Transport {
   template <class M>
   using Callback = transport::Callback<M>;
   HOLDWATCH_TRANSPORT_DECLARE_OVERRIDES()
+  template <class M>
+  void record(const std::string& topic, const M& m);
   template <class M>
   void advertiseT(const std::string& topic, Qos qos);
   template <class M>

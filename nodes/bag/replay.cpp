@@ -13,20 +13,6 @@ namespace holdwatch::nodes::bag {
 
 namespace tr = transport;
 
-msg::DiagnosticArray withoutWallTimes(msg::DiagnosticArray d) {
-  const std::string suffix = "_wall_s";
-  for (auto& s : d.status) {
-    std::vector<msg::KeyValue> kept;
-    for (auto& kv : s.values) {
-      const bool wall = kv.key.size() >= suffix.size() &&
-                        kv.key.compare(kv.key.size() - suffix.size(), suffix.size(), suffix) == 0;
-      if (!wall) kept.push_back(std::move(kv));
-    }
-    s.values = std::move(kept);
-  }
-  return d;
-}
-
 namespace {
 
 // "/hold/<k>/pore_pressure/<j>" -> (k, j).

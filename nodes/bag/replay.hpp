@@ -10,7 +10,7 @@
 // Determinism: the outputs depend on the recording and the predictor definition only. The
 // predictor's deterministic mode orders its inputs by stamp; nothing here looks at the wall clock
 // except the pacing of --rate (which only delays) and the wall-time measurements that the
-// predictor puts into /diagnostics (`*_wall_s` keys): those are taken out of the collected and
+// predictor puts into /diagnostics (withoutWallTimes()): those are taken out of the collected and
 // recorded diagnostics (and reported in ReplayResult::wall_s instead), so that two replays give the
 // same bytes. The slice is part of what the replay computes: it is counted in record time, never
 // in wall time, so that pacing and machine speed leave it alone; a different slice_s changes the
@@ -69,8 +69,5 @@ scene::Scene sceneOfRecording(const BagReader& reader, const std::vector<scene::
 
 // The recorded scene text for a scene file and its command-line overrides.
 std::string recordedSceneText(const std::string& file_text, const std::vector<scene::Override>& overrides);
-
-// Removes the keys whose name ends in "_wall_s" (wall-clock measurements) from every status.
-msg::DiagnosticArray withoutWallTimes(msg::DiagnosticArray d);
 
 }  // namespace holdwatch::nodes::bag

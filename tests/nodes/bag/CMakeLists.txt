@@ -22,5 +22,5 @@ if(TARGET holdwatch_msgs_lcm)
 endif()
 
 # Recording and replaying voyages (the node apps, the replay command).
-holdwatch_nodes_test(test_nodes_bag_replay SOURCES replay_test.cpp
+holdwatch_nodes_test(test_nodes_bag_replay SOURCES replay_test.cpp bags_regression_test.cpp
   LIBS holdwatch_bag_apps holdwatch_cli_lib holdwatch_test_foreign_bag GTest::gmock)

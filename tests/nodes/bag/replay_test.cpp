@@ -75,6 +75,8 @@ TEST_F(Replay, TheRecordingHoldsTheSimulatorsTopicsAndTheScene) {
   EXPECT_GE(counts.at("/truth/state"), 300u);
   EXPECT_GE(counts.at("/clock"), 300u);
   EXPECT_EQ(counts.count("/diagnostics"), 1u);
+  // Recorded again: the same bytes (the simulator's wall-clock measurements are left out).
+  EXPECT_TRUE(fileBytes(recorded(dir_->path() + "/t1_again.bag")) == fileBytes(bag_));
 }
 
 TEST_F(Replay, SameBytesEveryRunAndAtAnyPace) {

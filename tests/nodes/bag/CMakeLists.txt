@@ -24,3 +24,12 @@ endif()
 # Recording and replaying voyages (the node apps, the replay command).
 holdwatch_nodes_test(test_nodes_bag_replay SOURCES replay_test.cpp bags_regression_test.cpp
   LIBS holdwatch_bag_apps holdwatch_cli_lib holdwatch_test_foreign_bag GTest::gmock)
+
+# rosbag play into a live roscore with the ROS predictor node (needs the ROS transport).
+if(TARGET holdwatch_transport_ros)
+  holdwatch_nodes_test(test_nodes_bag_ros SOURCES rosbag_play_test.cpp
+    LIBS holdwatch_bag_apps holdwatch_transport)
+  target_compile_definitions(test_nodes_bag_ros PRIVATE
+    HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
+  add_dependencies(test_nodes_bag_ros holdwatch_predictor_node)
+endif()

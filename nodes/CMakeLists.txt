@@ -3,6 +3,7 @@
 #   are no app sources yet it is an INTERFACE library carrying the same dependencies.
 add_subdirectory(transport)
 add_subdirectory(bridge)  # bridge alert integration: IEC 61162 sentences, Signal K
+add_subdirectory(bag)  # bag record/replay (nodes/bag/CMakeLists.txt)
 
 file(GLOB NODES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NODES_SOURCES)

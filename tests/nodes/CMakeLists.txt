@@ -82,3 +82,5 @@ if(TARGET holdwatch_transport_ros AND TARGET holdwatch_predictor_node)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/roslaunch_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(roslaunch_voyage PROPERTIES LABELS nodes RUN_SERIAL TRUE TIMEOUT 300)
 endif()
+
+add_subdirectory(bag)  # bag record/replay tests (tests/nodes/bag/)

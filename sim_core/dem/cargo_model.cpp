@@ -426,15 +426,12 @@ void CargoModel::stage_body_forces() {
   } else {
     for (std::size_t i = 0; i < n; ++i) tq[i] = minus_alpha / inv_i[i];
   }
-  // The stress sums accumulate over the process interval and restart after each update, so the
-  // process sees the interval's mean stress rather than one step's sample.
-  if (with_stress_ && stress_steps_ == 0) {
+  if (with_stress_) {
     std::fill(p_.stress_yy.begin(), p_.stress_yy.end(), 0.0);
     std::fill(p_.stress_yz.begin(), p_.stress_yz.end(), 0.0);
     std::fill(p_.stress_zy.begin(), p_.stress_zy.end(), 0.0);
     std::fill(p_.stress_zz.begin(), p_.stress_zz.end(), 0.0);
   }
-  if (with_stress_) ++stress_steps_;
 }
 
 template <bool kRolling, bool kStress>
@@ -758,20 +755,9 @@ void CargoModel::step() {
   time_ += dt_;
   ++step_count_;
   run(StageId::kProcess, [&] {
-    if (settling_) {
-      stress_steps_ = 0;
-      return;
-    }
-    if (++steps_since_process_ < process_interval_) return;
-    if (stress_steps_ > 1) {
-      const double inv = 1.0 / static_cast<double>(stress_steps_);
-      for (auto* v : {&p_.stress_yy, &p_.stress_yz, &p_.stress_zy, &p_.stress_zz}) {
-        for (double& x : *v) x *= inv;
-      }
-    }
+    if (settling_ || ++steps_since_process_ < process_interval_) return;
     process_->update(*this, steps_since_process_ * dt_);
     steps_since_process_ = 0;
-    stress_steps_ = 0;
   });
 }
 

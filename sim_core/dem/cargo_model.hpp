@@ -41,7 +41,6 @@ struct ParticleArrays {
   std::vector<double> moisture;       ///< MC at fill, wet basis [-]
   /// Sum over contacts of (contact force x branch vector), compression positive [N m]:
   /// filled only when particle stress is requested (liquefaction). Components yy, yz, zy, zz.
-  /// With a process attached the process reads the mean over the steps since its last update.
   std::vector<double> stress_yy, stress_yz, stress_zy, stress_zz;
 
   std::size_t size() const { return y.size(); }
@@ -263,7 +262,6 @@ class CargoModel {
   ProcessHandle process_;
   int process_interval_ = 0;
   int steps_since_process_ = 0;
-  int stress_steps_ = 0;  ///< steps accumulated in the stress sums since the last update
 };
 
 }  // namespace holdwatch::dem

@@ -156,8 +156,11 @@ TEST(NodeProcesses, VoyageOverTransport) {
     }
     ASSERT_FALSE(seen.predictor_diagnostics.empty()) << predictor.logTail();
   }
+  // 5x real time: the predictor's reorder window (1 s of data) is then 200 ms of wall time, room
+  // enough for one topic's connection to lag another's on a loaded machine (an input behind the
+  // window would be dropped as late and the outputs would no longer match the in-process run).
   ts::ChildProcess simulator(node(HOLDWATCH_SIMULATOR_NODE, mw.args,
-                                  {"--reliable-sensors", "--use-sim-time", "--duration", "32", "--rate", "20", "--wait-for-subscribers", "2"}),
+                                  {"--reliable-sensors", "--use-sim-time", "--duration", "32", "--rate", "5", "--wait-for-subscribers", "2"}),
                              mw.env, logs.path() + "/simulator.log");
   int sim_status = -1, pred_status = -1;
   ASSERT_TRUE(spin_until_exited(*mw.observer, simulator, predictor, sim_status, pred_status, std::chrono::seconds(90)))

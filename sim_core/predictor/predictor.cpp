@@ -393,8 +393,6 @@ ForecastResult Predictor::forecast(int members) {
   };
   std::vector<MemberSeries> series(static_cast<std::size_t>(m_count));
   const double base_moment = mean_cargo_moment_;
-  const double dy0 = 0;  // shifts are relative to each hold's settled state already
-  (void)dy0;
   const auto run_member = [&](int m) {
     MemberSeries& ms = series[static_cast<std::size_t>(m)];
     ms.liquefied.assign(nh, std::vector<double>(static_cast<std::size_t>(samples), 0.0));

@@ -220,7 +220,11 @@ TEST(NodeProcesses, VoyageOverTransport) {
   }
   EXPECT_TRUE(lost_caution);
 
-  // The same predictor output as the in-process voyage of the same scene and seeds.
+  // The same predictor output as the in-process voyage of the same scene and seeds, over ROS 1
+  // (the comparison the issue asks for). Over Fast DDS (volatile durability) and LCM a topic
+  // matched a moment after the simulator starts can miss its first samples, so those runs are
+  // checked for complete, sane topics above rather than for bit equality.
+  if (std::string(HOLDWATCH_TEST_TRANSPORT) != "ros") return;
   const holdwatch::scene::Scene scene = holdwatch::scene::load_scene(kScene);
   hn::VoyageConfig vc;
   vc.duration_s = 32;

@@ -24,7 +24,16 @@ bool valid_mnemonic(const std::string& m) {
 }  // namespace
 
 AlertPublisher::AlertPublisher(predictor::AlertManager& manager, AlertPublisherConfig config)
-    : manager_(manager), config_(std::move(config)) {
+    : owned_(std::make_unique<ManagerAlertSource>(manager)), source_(*owned_), config_(std::move(config)) {
+  validate();
+}
+
+AlertPublisher::AlertPublisher(AlertSource& source, AlertPublisherConfig config)
+    : source_(source), config_(std::move(config)) {
+  validate();
+}
+
+void AlertPublisher::validate() const {
   nmea::Sentence probe;
   probe.talker = config_.talker;
   probe.formatter = "HBT";
@@ -64,7 +73,7 @@ Message AlertPublisher::alf_message(const Alert& a) {
 
 Message AlertPublisher::alc_message() {
   std::vector<nmea::AlcEntry> entries;
-  for (const Alert& a : manager_.alerts()) {
+  for (const Alert& a : source_.alerts()) {
     if (a.state == AlertState::kNormal) continue;
     entries.push_back({config_.manufacturer, a.code, a.instance, a.revision <= 0 ? 1 : (a.revision - 1) % 99 + 1});
   }
@@ -75,10 +84,10 @@ Message AlertPublisher::alc_message() {
 }
 
 std::vector<Message> AlertPublisher::poll(double t) {
-  manager_.tick(t);
+  source_.tick(t);
   std::vector<Message> out;
-  for (int index : manager_.take_changed()) {
-    const Alert& a = manager_.alerts()[static_cast<std::size_t>(index)];
+  for (int index : source_.take_changed()) {
+    const Alert& a = source_.alerts()[static_cast<std::size_t>(index)];
     out.push_back(alf_message(a));
     if (config_.legacy_alr) {
       nmea::AlrSentence r;
@@ -126,14 +135,14 @@ CommandOutcome AlertPublisher::handle_sentence(std::string_view line, double t) 
   const nmea::AcnSentence& c = *acn.value;
   const bool ours_by_mnemonic = c.manufacturer.empty() || c.manufacturer == config_.manufacturer;
   bool known = false;
-  for (const Alert& a : manager_.alerts()) known = known || (a.code == c.alert_id && a.instance == c.instance);
+  for (const Alert& a : source_.alerts()) known = known || (a.code == c.alert_id && a.instance == c.instance);
   if (!ours_by_mnemonic || !known) {
     out.reason = "ignored: alert " + c.manufacturer + " " + std::to_string(c.alert_id) + " instance " +
                  std::to_string(c.instance) + " is not one of ours";
     return out;
   }
   out.for_us = true;
-  const predictor::CommandResult r = manager_.command(c.alert_id, c.instance, c.command, t);
+  const predictor::CommandResult r = source_.command(c.alert_id, c.instance, c.command, t);
   out.accepted = r.accepted;
   out.reason = r.reason;
   if (!r.accepted) {

@@ -2,24 +2,29 @@
 // interface), with no transport inside: the caller hands the messages to a UDP socket
 // (IEC 61162-450, see Framer) or a serial line and feeds back the sentences it receives.
 //
-//   AlertManager ──take_changed──▶ AlertPublisher::poll(t) ──▶ ALF pair per changed alert
+//   AlertSource ──take_changed──▶ AlertPublisher::poll(t) ──▶ ALF pair per changed alert
 //                                                          ──▶ ALC every alc_period_s
 //                                                          ──▶ HBT every hbt_period_s
 //                                                          ──▶ ALR per changed alert (legacy)
-//   bridge ──ACN──▶ AlertPublisher::handle_sentence(line, t) ──▶ AlertManager::command
+//   bridge ──ACN──▶ AlertPublisher::handle_sentence(line, t) ──▶ AlertSource::command
 //                                                            ──▶ ARC when refused
 // An accepted command changes the alert, so its new ALF leaves with the next poll(); a request
 // for repeat (Q) re-sends the ALF with an unchanged revision counter.
 //
-// Time: `t` is the AlertManager's clock [s]; config.epoch_unix_s maps it to UTC for the
+// The alerts come from an AlertSource (nodes/bridge/alert_source.hpp): the AlertManager itself
+// in one process, or the bridge node's mirror of /stability/warning.
+//
+// Time: `t` is the alert source's clock [s]; config.epoch_unix_s maps it to UTC for the
 // sentences' time fields (t = 0 is that Unix time).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "nodes/bridge/alert_sentences.hpp"
+#include "nodes/bridge/alert_source.hpp"
 #include "sim_core/predictor/alert_manager.hpp"
 
 namespace holdwatch::bridge {
@@ -48,13 +53,14 @@ class AlertPublisher {
  public:
   /// Throws std::invalid_argument for a malformed talker/mnemonic/category or period.
   AlertPublisher(predictor::AlertManager& manager, AlertPublisherConfig config);
+  AlertPublisher(AlertSource& source, AlertPublisherConfig config);
 
-  /// Advances the manager's timers to t (escalation, silence), then returns the messages due:
+  /// Advances the source's timers to t (escalation, silence), then returns the messages due:
   /// an ALF pair (and ALR if enabled) for every alert changed since the last call, an ALC when
   /// its period is up (and on the first call), an HBT when its period is up.
   std::vector<Message> poll(double t);
 
-  /// Handles one received sentence. ACN for one of our alerts goes to AlertManager::command;
+  /// Handles one received sentence. ACN for one of our alerts goes to AlertSource::command;
   /// a refused command answers with ARC. Malformed input is rejected with the reason and never
   /// throws. Sentences of other formatters or for other sources' alerts are ignored (for_us false).
   CommandOutcome handle_sentence(std::string_view line, double t);
@@ -67,9 +73,11 @@ class AlertPublisher {
   const AlertPublisherConfig& config() const { return config_; }
 
  private:
+  void validate() const;
   double unix_time(double t) const { return config_.epoch_unix_s + t; }
 
-  predictor::AlertManager& manager_;
+  std::unique_ptr<AlertSource> owned_;  ///< the adapter when built on an AlertManager
+  AlertSource& source_;
   AlertPublisherConfig config_;
   int alf_sequence_ = 0;
   int alc_sequence_ = 0;

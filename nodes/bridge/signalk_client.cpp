@@ -37,7 +37,7 @@ bool active(AlertState s) {
 
 HoldValues from_cargo_state(const nodes::msg::CargoState& s, double predicted_heel_rad) {
   HoldValues h;
-  h.hold = s.hold_index + 1;
+  h.hold = s.hold_index;
   h.liquefied_fraction = s.liquefied_fraction;
   h.heeling_moment_nm = s.cargo_moment_nm;
   h.predicted_heel_rad = predicted_heel_rad;
@@ -115,13 +115,11 @@ json alert_delta(const Alert& a, bool reannounce, const std::string& source_labe
           {"updates", json::array({{{"source", {{"label", source_label}}}, {"values", values}}})}};
 }
 
-StatusTracker::StatusTracker(const predictor::AlertManager& manager) : manager_(manager) {}
-
 std::vector<DisplayCommand> StatusTracker::on_message(const std::string& text) {
   std::vector<DisplayCommand> out;
-  if (by_path_.size() != manager_.alerts().size()) {
+  if (by_path_.size() != alerts_.size()) {
     by_path_.clear();
-    for (const Alert& a : manager_.alerts()) by_path_[notification_path(a)] = {a.id, a.instance};
+    for (const Alert& a : alerts_) by_path_[notification_path(a)] = {a.id, a.instance};
   }
   const json msg = json::parse(text, nullptr, false);
   if (msg.is_discarded() || !msg.is_object() || !msg.contains("updates") || !msg["updates"].is_array()) return out;
@@ -141,7 +139,10 @@ std::vector<DisplayCommand> StatusTracker::on_message(const std::string& text) {
                                  ? st["acknowledgedAt"].get<std::string>()
                                  : std::string();
       const bool silenced = st.value("silenced", false);
-      const Alert* a = manager_.find(it->second.first, it->second.second);
+      const Alert* a = nullptr;
+      for (const Alert& candidate : alerts_) {
+        if (candidate.id == it->second.first && candidate.instance == it->second.second) a = &candidate;
+      }
       const bool needs_ack = a && (a->state == AlertState::kActiveUnacknowledged ||
                                    a->state == AlertState::kActiveSilenced ||
                                    a->state == AlertState::kRectifiedUnacknowledged);
@@ -158,7 +159,13 @@ std::vector<DisplayCommand> StatusTracker::on_message(const std::string& text) {
 }
 
 SignalKClient::SignalKClient(predictor::AlertManager& manager, ClientConfig config)
-    : manager_(manager), config_(std::move(config)), tracker_(manager) {}
+    : owned_(std::make_unique<ManagerAlertSource>(manager)),
+      source_(*owned_),
+      config_(std::move(config)),
+      tracker_(source_.alerts()) {}
+
+SignalKClient::SignalKClient(AlertSource& source, ClientConfig config)
+    : source_(source), config_(std::move(config)), tracker_(source_.alerts()) {}
 
 bool SignalKClient::connect(std::chrono::milliseconds timeout) {
   if (!ws_.connect(config_.host, config_.port, "/signalk/v1/stream?subscribe=none", timeout)) {
@@ -192,7 +199,7 @@ bool SignalKClient::publish_holds(const std::vector<HoldValues>& holds) {
 }
 
 bool SignalKClient::publish_alerts() {
-  const std::vector<Alert>& alerts = manager_.alerts();
+  const std::vector<Alert>& alerts = source_.alerts();
   for (std::size_t i = 0; i < alerts.size(); ++i) {
     const Alert& a = alerts[i];
     const int index = static_cast<int>(i);
@@ -215,7 +222,10 @@ std::vector<DisplayCommand> SignalKClient::poll(double t, std::chrono::milliseco
     const std::optional<std::string> msg = ws_.receive_text(timeout);
     if (!msg) break;
     for (DisplayCommand& c : tracker_.on_message(*msg)) {
-      c.result = manager_.command(c.id, c.instance, c.command, t);
+      c.result = {false, "alert " + c.id + " instance " + std::to_string(c.instance) + " is gone"};
+      for (const Alert& a : source_.alerts()) {
+        if (a.id == c.id && a.instance == c.instance) c.result = source_.command(a.code, a.instance, c.command, t);
+      }
       applied.push_back(std::move(c));
     }
   }

@@ -1,7 +1,8 @@
 // Signal K feed of the predictor: per-hold cargo values and every alert as a Signal K
 // notification, over the server's WebSocket delta stream, plus the way back: an
 // acknowledgement or silence given on a bridge display through the server's notifications API
-// (POST /signalk/v2/api/notifications/<id>/acknowledge | /silence) reaches AlertManager::command.
+// (POST /signalk/v2/api/notifications/<id>/acknowledge | /silence) reaches the alert source's
+// command() (the AlertManager, or the bridge node's mirror that forwards it as /stability/ack).
 //
 // Paths (vessels.self):
 //   environment.cargo.hold<k>.liquefiedFraction   [ratio 0..1]  liquefied fraction of the cargo mass
@@ -10,7 +11,7 @@
 //   notifications.cargo.hold<k>.<alertId>          alert of rule id "<alert_id>" (snake_case id
 //                                                  written camelCase), instance k;
 //                                                  instance 0 (the ship) uses "ship" for hold<k>
-// k is the hold number, 1-based (CargoState::hold_index + 1), as the alerts' instance.
+// k is the hold number, 1-based (CargoState::hold_index), as the alerts' instance.
 // Units are announced once per path with a meta delta (ratio, Nm, rad).
 //
 // Notification value: {"state", "method", "message", "bamState", "alertId", "alertInstance",
@@ -27,11 +28,13 @@
 
 #include <chrono>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "nodes/bridge/alert_source.hpp"
 #include "nodes/bridge/websocket_client.hpp"
 #include "nodes/messages.hpp"
 #include "sim_core/predictor/alert_manager.hpp"
@@ -72,7 +75,9 @@ struct DisplayCommand {
 class StatusTracker {
  public:
   /// Registers the notification paths of the manager's alerts.
-  explicit StatusTracker(const predictor::AlertManager& manager);
+  explicit StatusTracker(const predictor::AlertManager& manager) : StatusTracker(manager.alerts()) {}
+  /// The same for any list of alerts that lives as long as the tracker (an AlertSource's).
+  explicit StatusTracker(const std::vector<predictor::Alert>& alerts) : alerts_(alerts) {}
   /// Commands implied by one delta message (not yet applied).
   std::vector<DisplayCommand> on_message(const std::string& text);
 
@@ -81,7 +86,7 @@ class StatusTracker {
     std::string acknowledged_at;
     bool silenced = false;
   };
-  const predictor::AlertManager& manager_;
+  const std::vector<predictor::Alert>& alerts_;
   std::map<std::string, std::pair<std::string, int>> by_path_;  ///< path -> (id, instance)
   std::map<std::string, Seen> seen_;
 };
@@ -96,16 +101,17 @@ struct ClientConfig {
 class SignalKClient {
  public:
   SignalKClient(predictor::AlertManager& manager, ClientConfig config);
+  SignalKClient(AlertSource& source, ClientConfig config);
 
   /// Opens the delta stream (subscribe=none) and subscribes to notifications.cargo.*; false
   /// with error() on failure.
   bool connect(std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
   bool publish_holds(const std::vector<HoldValues>& holds);
   /// Publishes every alert whose revision changed since it was last published (all at the
-  /// first call). Independent of AlertManager::take_changed, which the NMEA publisher owns.
+  /// first call). Independent of take_changed(), which the NMEA publisher owns.
   bool publish_alerts();
   /// Reads the stream for up to `timeout`, applies acknowledgements/silences from the displays
-  /// to the manager at time t and returns them. Stops reading at the first quiet `timeout`.
+  /// to the alert source at time t and returns them. Stops reading at the first quiet `timeout`.
   std::vector<DisplayCommand> poll(double t, std::chrono::milliseconds timeout);
 
   const std::string& error() const { return error_; }
@@ -113,7 +119,8 @@ class SignalKClient {
  private:
   bool send(const nlohmann::json& delta);
 
-  predictor::AlertManager& manager_;
+  std::unique_ptr<AlertSource> owned_;  ///< the adapter when built on an AlertManager
+  AlertSource& source_;
   ClientConfig config_;
   WebSocketClient ws_;
   StatusTracker tracker_;

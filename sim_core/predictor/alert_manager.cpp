@@ -136,37 +136,53 @@ void AlertManager::tick(double t) {
   }
 }
 
+CommandResult check_command(AlertState state, AckCommand cmd) {
+  switch (cmd) {
+    case AckCommand::kAcknowledge:
+      if (state == AlertState::kActiveUnacknowledged || state == AlertState::kActiveSilenced ||
+          state == AlertState::kRectifiedUnacknowledged) {
+        return {true, ""};
+      }
+      return {false, std::string("alert is ") + to_string(state) + ", nothing to acknowledge"};
+    case AckCommand::kSilence:
+      if (state == AlertState::kActiveUnacknowledged) return {true, ""};
+      return {false, std::string("only an active-unacknowledged alert can be silenced, it is ") + to_string(state)};
+    case AckCommand::kTransferResponsibility:
+      return {false, "responsibility transfer is not supported: holdwatch has no other alert source to hand over to"};
+    case AckCommand::kRequestRepeat:
+      return {true, ""};
+  }
+  return {false, "unknown command"};
+}
+
 CommandResult AlertManager::command(const std::string& id, int instance, AckCommand cmd, double t) {
   for (std::size_t i = 0; i < alerts_.size(); ++i) {
     Alert& a = alerts_[i];
     if (a.id != id || a.instance != instance) continue;
     const int idx = static_cast<int>(i);
+    const CommandResult check = check_command(a.state, cmd);
+    if (!check.accepted) return check;
     switch (cmd) {
       case AckCommand::kAcknowledge:
-        if (a.state == AlertState::kActiveUnacknowledged || a.state == AlertState::kActiveSilenced) {
-          set_state(idx, AlertState::kActiveAcknowledged, t);
-          return {true, ""};
-        }
         if (a.state == AlertState::kRectifiedUnacknowledged) {
           set_state(idx, AlertState::kNormal, t);
           a.priority = rules_[i].priority;
-          return {true, ""};
+        } else {
+          set_state(idx, AlertState::kActiveAcknowledged, t);
         }
-        return {false, std::string("alert is ") + to_string(a.state) + ", nothing to acknowledge"};
+        break;
       case AckCommand::kSilence:
-        if (a.state == AlertState::kActiveUnacknowledged) {
-          set_state(idx, AlertState::kActiveSilenced, t);
-          rule_state_[i].silenced_at = t;
-          return {true, ""};
-        }
-        return {false, std::string("only an active-unacknowledged alert can be silenced, it is ") + to_string(a.state)};
+        set_state(idx, AlertState::kActiveSilenced, t);
+        rule_state_[i].silenced_at = t;
+        break;
       case AckCommand::kTransferResponsibility:
-        return {false, "responsibility transfer is not supported: holdwatch has no other alert source to hand over to"};
+        break;
       case AckCommand::kRequestRepeat:
         revise(idx, t);
         --a.revision;  // a repeat re-sends the same revision
-        return {true, ""};
+        break;
     }
+    return check;
   }
   return {false, "no alert " + id + " instance " + std::to_string(instance)};
 }

@@ -80,6 +80,13 @@ struct CommandResult {
   std::string reason;
 };
 
+/// Whether `cmd` is accepted for an alert in `state` (the rules command() applies, without
+/// applying them): acknowledge an active-unacknowledged, silenced or rectified-unacknowledged
+/// alert; silence an active-unacknowledged one; request repeat always; responsibility transfer
+/// never (holdwatch has no other alert source). A bridge node holding only a copy of the alerts
+/// checks commands with it before forwarding them, so that it can answer a refusal at once.
+CommandResult check_command(AlertState state, AckCommand cmd);
+
 class AlertManager {
  public:
   /// Adds a rule; returns its index. Throws std::invalid_argument on an inconsistent rule

@@ -212,7 +212,7 @@ TEST(SignalKPaths, NamesAndStates) {
   EXPECT_STREQ(notification_state(a), "normal");
   EXPECT_EQ(notification_value(a)["method"], json::array());
   nodes::msg::CargoState cs;
-  cs.hold_index = 0;
+  cs.hold_index = 1;  // the hold number, as the predictor publishes it
   cs.liquefied_fraction = 0.3;
   cs.cargo_moment_nm = 5;
   const HoldValues h = from_cargo_state(cs, 0.1);

@@ -1,0 +1,41 @@
+// Where the bridge outputs (AlertPublisher, SignalKClient) read alerts and send commands: the
+// predictor's AlertManager in the same process (ManagerAlertSource), or the bridge node's copy
+// of the alerts built from /stability/warning (AlertMirror, nodes/bridge/alert_mirror.hpp),
+// which forwards accepted commands as /stability/ack.
+#pragma once
+
+#include <vector>
+
+#include "sim_core/predictor/alert_manager.hpp"
+
+namespace holdwatch::bridge {
+
+class AlertSource {
+ public:
+  virtual ~AlertSource() = default;
+  /// Advances the alert timers (escalation, silence) to time t [s], where the source owns them.
+  virtual void tick(double t) = 0;
+  /// Indices into alerts() changed since the last call.
+  virtual std::vector<int> take_changed() = 0;
+  virtual const std::vector<predictor::Alert>& alerts() const = 0;
+  /// A bridge command for alert (code, instance) at time t [s].
+  virtual predictor::CommandResult command(int code, int instance, predictor::AckCommand cmd,
+                                           double t) = 0;
+};
+
+class ManagerAlertSource : public AlertSource {
+ public:
+  explicit ManagerAlertSource(predictor::AlertManager& manager) : manager_(manager) {}
+  void tick(double t) override { manager_.tick(t); }
+  std::vector<int> take_changed() override { return manager_.take_changed(); }
+  const std::vector<predictor::Alert>& alerts() const override { return manager_.alerts(); }
+  predictor::CommandResult command(int code, int instance, predictor::AckCommand cmd,
+                                   double t) override {
+    return manager_.command(code, instance, cmd, t);
+  }
+
+ private:
+  predictor::AlertManager& manager_;
+};
+
+}  // namespace holdwatch::bridge

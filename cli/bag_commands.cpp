@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #ifdef HOLDWATCH_HAVE_BAG
@@ -18,6 +19,7 @@
 #include "nodes/bag/record.hpp"
 #include "nodes/bag/replay.hpp"
 #include "nodes/bag/rosbag_writer.hpp"
+#include "nodes/bridge/bridge_options.hpp"
 #include "nodes/voyage.hpp"
 #include "scene/scene.hpp"
 #endif
@@ -132,10 +134,12 @@ struct ReplayArgs {
   std::string out;
   bool quiet = false;
   bool plot = true;
+  bridge::BridgeOptions bridge;  // --bridge: the bridge in-process on the replay's bus
 };
 
-ReplayArgs parseReplay(const Args& args) {
+ReplayArgs parseReplay(const Args& all_args) {
   ReplayArgs p;
+  const Args args = bridge::take_bridge_options(all_args, &p.bridge);
   ArgWalker w(args);
   std::string v;
   while (!w.done()) {
@@ -208,8 +212,22 @@ int replay_command(const Args& args) {
     opts.rate = p.rate;
     const bool progress = !p.quiet && isatty(STDERR_FILENO);
     if (progress) opts.progress = [](double d, double t) { progressLine("replay", d, t); };
+    std::shared_ptr<bridge::InProcessBridge> bridge;
+    if (p.bridge.enabled) {
+      bridge::BridgeAppConfig bc = p.bridge.config;
+      for (const auto& h : rs.scene.predictor->holds) bc.holds.push_back(h.hold);
+      bridge = std::make_shared<bridge::InProcessBridge>(bc);
+      opts.attach = [bridge](const std::shared_ptr<nodes::transport::InProcessBus>& bus) { return bridge->attach(bus); };
+      if (!p.quiet) {
+        std::fprintf(stderr, "holdwatch replay: bridge in-process, IEC 61162-450 datagrams to %s:%d\n",
+                     bc.destination.address.c_str(), bc.destination.port);
+      }
+    }
     const nb::ReplayResult r = nb::replayRecording(*reader, *rs.scene.predictor, opts, &out_bag);
     if (progress) std::fprintf(stderr, "\n");
+    if (bridge && bridge->app() && !p.quiet) {
+      std::fprintf(stderr, "holdwatch replay: bridge: %s\n", bridge::summary(bridge->app()->stats()).c_str());
+    }
 
     ReplayReportInfo info{p.bag, reader->format(), rs.source, rs.scene.name};
     OutputFiles files;

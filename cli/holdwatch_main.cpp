@@ -15,7 +15,7 @@ void usage(std::ostream& out) {
          "  run <scene.yaml> [--out DIR] [--set key.path=value]...  run a scene, write\n"
          "        DIR/timeseries.csv, DIR/plot.png and DIR/snapshots/\n"
          "  validate <scene.yaml> [--set key.path=value]...         check a scene without running\n"
-         "  voyage [scene.yaml] [--out DIR] [--duration S]          simulated voyage with the predictor\n"
+         "  voyage [scene.yaml] [--out DIR] [--duration S] [--rate R] simulated voyage with the predictor\n"
          "        in-process: warnings as they come, then a report (default scene S1)\n"
          "  report v1|v2|v3|v6 [--out DIR] [--duration S]           validation reports (CSV + plot)\n"
          "  bench error [--duration S] [--out DIR]                  error against run time, every fidelity level\n"
@@ -28,7 +28,10 @@ void usage(std::ostream& out) {
          "        the same scene records to the same bytes (--keep-wall-times: keep the wall times)\n"
          "  replay <bag|lcmlog> --out DIR [--scene FILE] [--set k=v]... [--rate R] [--topic-map FROM=TO]...\n"
          "        the predictor over a recording, deterministic: DIR/predictor.bag, replay.csv,\n"
-         "        warnings.csv, report.txt, replay.png\n";
+         "        warnings.csv, report.txt, replay.png\n"
+         "  voyage and replay run the bridge in-process with --bridge ADDR:PORT (IEC 61162-450\n"
+         "        datagrams there) [--bridge-listen [ADDR:]PORT (ACN/HRM in)] [--bridge-alr]\n"
+         "        [--bridge-signalk HOST:PORT] [--bridge-alc-period S] [--bridge-hbt-period S]\n";
 }
 
 }  // namespace

@@ -8,9 +8,11 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/error_report.hpp"
+#include "nodes/bridge/bridge_options.hpp"
 #include "nodes/voyage.hpp"
 #include "scene/scene.hpp"
 
@@ -91,15 +93,19 @@ void write_report(const fs::path& dir, const nodes::VoyageResult& r, const scene
 
 }  // namespace
 
-int voyage_command(const Args& args) {
+int voyage_command(const Args& all_args) {
   try {
     std::string file = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes/s1_supramax_liquefaction.yaml";
     std::string out = "out/voyage";
     double duration = 0;
     bool error_table = true;
     std::vector<scene::Override> overrides;
+    double rate = 0;
+    bridge::BridgeOptions bridge_options;
+    const Args args = bridge::take_bridge_options(all_args, &bridge_options);
     for (std::size_t i = 0; i < args.size(); ++i) {
       if (args[i] == "--out" && i + 1 < args.size()) out = args[++i];
+      else if (args[i] == "--rate" && i + 1 < args.size()) rate = std::stod(args[++i]);
       else if (args[i] == "--duration" && i + 1 < args.size()) duration = std::stod(args[++i]);
       else if (args[i] == "--set" && i + 1 < args.size()) overrides.push_back(scene::parse_override(args[++i]));
       else if (args[i] == "--no-error-table") error_table = false;
@@ -111,6 +117,20 @@ int voyage_command(const Args& args) {
     fs::create_directories(dir);
     nodes::VoyageConfig config;
     config.duration_s = duration;
+    if (rate < 0 || !std::isfinite(rate)) throw std::invalid_argument("--rate must be > 0");
+    config.real_time = rate > 0;
+    config.rate = rate > 0 ? rate : 1.0;
+    // The bridge on the voyage's bus: sentences to --bridge, commands from --bridge-listen.
+    std::shared_ptr<bridge::InProcessBridge> bridge;
+    if (bridge_options.enabled) {
+      if (s.predictor) {
+        for (const auto& h : s.predictor->holds) bridge_options.config.holds.push_back(h.hold);
+      }
+      bridge = std::make_shared<bridge::InProcessBridge>(bridge_options.config);
+      config.attach = [bridge](const std::shared_ptr<nodes::transport::InProcessBus>& bus) { return bridge->attach(bus); };
+      const auto& d = bridge_options.config.destination;
+      std::printf("holdwatch voyage: bridge in-process, IEC 61162-450 datagrams to %s:%d\n", d.address.c_str(), d.port);
+    }
     std::printf("holdwatch voyage: %s, %.0f s simulated, predictor in-process\n", s.name.c_str(),
                 duration > 0 ? duration : s.cargo->time.duration);
     // The predictor republishes active alerts cyclically; print each alert revision once.
@@ -124,6 +144,7 @@ int voyage_command(const Args& args) {
       std::fflush(stdout);
     });
     write_report(dir, r, s);
+    if (bridge && bridge->app()) std::printf("bridge: %s\n", bridge::summary(bridge->app()->stats()).c_str());
     // Lead time: first warning or alarm of each monitored hold against the truth crossing 50 %.
     std::printf("voyage: %.0f s simulated in %.1f s wall (%.1fx real time)%s\n", r.duration_s, r.wall_seconds,
                 r.duration_s / std::max(r.wall_seconds, 1e-9), r.capsized ? ", the ship CAPSIZED" : "");

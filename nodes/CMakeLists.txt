@@ -24,6 +24,12 @@ foreach(node simulator predictor)
   holdwatch_project_target(holdwatch_${node}_node)
 endforeach()
 
+# The bridge node (nodes/bridge/bridge_app.*): alerts to the bridge as IEC 61162 sentences and
+# Signal K, commands back as /stability/ack.
+add_executable(holdwatch_bridge_node mains/holdwatch_bridge_node.cpp)
+target_link_libraries(holdwatch_bridge_node PRIVATE holdwatch_nodes holdwatch_bridge_app)
+holdwatch_project_target(holdwatch_bridge_node)
+
 # A ROS package directory for roslaunch (<build>/ros/holdwatch: package.xml, the launch files and
 # links to the node executables); roslaunch finds it through ROS_PACKAGE_PATH=<build>/ros.
 set(HOLDWATCH_ROS_PKG ${PROJECT_BINARY_DIR}/ros/holdwatch)
@@ -31,7 +37,7 @@ file(MAKE_DIRECTORY ${HOLDWATCH_ROS_PKG})
 configure_file(${PROJECT_SOURCE_DIR}/launch_configs/ros/package.xml ${HOLDWATCH_ROS_PKG}/package.xml COPYONLY)
 configure_file(${PROJECT_SOURCE_DIR}/launch_configs/ros/holdwatch_voyage.launch
                ${HOLDWATCH_ROS_PKG}/holdwatch_voyage.launch COPYONLY)
-foreach(node simulator predictor)
+foreach(node simulator predictor bridge)
   add_custom_command(TARGET holdwatch_${node}_node POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:holdwatch_${node}_node>
             ${HOLDWATCH_ROS_PKG}/holdwatch_${node}_node)

@@ -59,12 +59,14 @@ VoyageResult run_voyage(const scene::Scene& scene, const VoyageConfig& config,
   pc.deterministic = true;
   if (pc.duration_s <= 0) pc.duration_s = simulator.duration();
   PredictorApp predictor(predictor_endpoint, *scene.predictor, pc);
+  const std::function<void(double)> after_slice = config.attach ? config.attach(bus) : nullptr;
 
   const auto start = std::chrono::steady_clock::now();
   while (!simulator.done()) {
     simulator.step_to(simulator.time() + config.slice_s);
     predictor_endpoint.spinOnce();
     observer.spinOnce();
+    if (after_slice) after_slice(simulator.time());
     if (config.real_time) {
       std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                 std::chrono::duration<double>(simulator.time() / config.rate)));
@@ -74,6 +76,7 @@ VoyageResult run_voyage(const scene::Scene& scene, const VoyageConfig& config,
   predictor_endpoint.spinOnce();
   predictor.finish();
   observer.spinOnce();
+  if (after_slice) after_slice(simulator.time());
   result.simulator = simulator.stats();
   result.predictor = predictor.stats();
   result.duration_s = simulator.time();

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,12 +18,24 @@
 
 namespace holdwatch::nodes {
 
+namespace transport {
+class InProcessBus;
+}
+
+/// A further node on the in-process bus of a voyage or a replay (e.g. the bridge of
+/// `holdwatch voyage --bridge`): called once with the bus before the first slice; the function it
+/// returns is called after every slice (and once after the predictor finished) with the data
+/// time reached [s].
+using BusAttachment =
+    std::function<std::function<void(double)>(const std::shared_ptr<transport::InProcessBus>&)>;
+
 struct VoyageConfig {
   double duration_s = 0;   ///< simulated time [s]; 0 = the scene's time.duration_s
   double slice_s = 0.1;    ///< simulator time between predictor spins [s]
   bool real_time = false;  ///< pace by the wall clock (rate below); false = as fast as possible
   double rate = 1.0;       ///< simulated seconds per wall second when real_time [-]
   PredictorAppConfig predictor;  ///< deterministic is forced on; duration 0 = the voyage's
+  BusAttachment attach;          ///< optional further node (see BusAttachment)
 };
 
 struct VoyageResult {

@@ -105,9 +105,11 @@ ReplayResult replayRecording(BagReader& reader, const predictor::PredictorDef& d
   std::map<std::string, tr::Topic<msg::FluidPressure>> pressure_topics;
   bool started = false;
   msg::TimeNs slice_end = 0;
+  const std::function<void(double)> after_slice = options.attach ? options.attach(bus) : nullptr;
   auto spin = [&] {
     predictor.spinOnce();
     observer.spinOnce();
+    if (after_slice) after_slice(msg::toSeconds(slice_end));
   };
   BagMessage m;
   while (reader.next(m)) {
@@ -166,6 +168,7 @@ ReplayResult replayRecording(BagReader& reader, const predictor::PredictorDef& d
   spin();
   predictor.finish();
   observer.spinOnce();
+  if (after_slice) after_slice(msg::toSeconds(result.last_time_ns));
   result.read = reader.stats();
   result.predictor = predictor.stats();
   result.data_s = msg::toSeconds(result.last_time_ns - result.first_time_ns);

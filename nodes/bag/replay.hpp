@@ -30,6 +30,7 @@
 #include "nodes/bag/bag_sink.hpp"
 #include "nodes/messages.hpp"
 #include "nodes/predictor_app.hpp"
+#include "nodes/voyage.hpp"
 #include "scene/scene.hpp"
 
 namespace holdwatch::nodes::bag {
@@ -40,6 +41,10 @@ struct ReplayOptions {
   PredictorAppConfig predictor;  // deterministic and reliable sensors are forced on
   // Called after every slice with the record time reached and the whole span [s] (progress).
   std::function<void(double done_s, double total_s)> progress;
+  // Optional further node on the replay's bus (the bridge of `holdwatch replay --bridge`); it is
+  // spun after every slice with the record time reached [s]. What it publishes (an
+  // acknowledgement from the bridge) reaches the predictor like a recorded input.
+  BusAttachment attach;
 };
 
 struct ReplayResult {

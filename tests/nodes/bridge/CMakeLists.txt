@@ -37,3 +37,11 @@ set_tests_properties(bridge_signalk_screenshot PROPERTIES FIXTURES_REQUIRED sign
                      LABELS "nodes;bridge" ENVIRONMENT HOLDWATCH_BUILD_DIR=${PROJECT_BINARY_DIR})
 add_test(NAME bridge_check_sentences_self_test COMMAND /usr/bin/python3 ${bridge_test_dir}/check_sentences.py --self-test)
 set_tests_properties(bridge_check_sentences_self_test PROPERTIES LABELS "nodes;bridge")
+
+# The bridge node's app on the in-process bus (UDP on 127.0.0.1, a real PredictorApp for HRM).
+add_executable(test_bridge_app bridge_app_test.cpp)
+target_link_libraries(test_bridge_app PRIVATE holdwatch_bridge_app holdwatch_nodes holdwatch_test_support GTest::gtest_main)
+target_compile_definitions(test_bridge_app PRIVATE HOLDWATCH_BRIDGE_TEST_DIR="${bridge_test_dir}"
+                           HOLDWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+holdwatch_project_target(test_bridge_app)
+gtest_discover_tests(test_bridge_app DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS "nodes;bridge")

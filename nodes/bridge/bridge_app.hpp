@@ -1,0 +1,148 @@
+// The bridge node's logic, free of middleware: the predictor's alerts and cargo values out to
+// the ship's bridge, the bridge's commands back to the predictor, on any Transport.
+//
+// Inputs: /stability/warning (-> AlertMirror), /cargo/<k>/state of the configured holds and
+// /cargo/forecast (Signal K cargo values), UDP datagrams on the listen port (IEC 61162-450
+// datagrams or bare IEC 61162-1 lines): ACN commands and HRM inclinometer sentences, Signal K
+// acknowledgements and silences from the server's notifications API, /clock with use_sim_time.
+// Outputs: IEC 61162-450 datagrams to the destination (ALF pair per alert change, ALC every
+// 30 s, HBT, optional legacy ALR, ARC for a refused command), /stability/ack for every accepted
+// command (the predictor's alert manager moves the alert; its next warning is the new ALF),
+// Signal K deltas (cargo values at most every signalk_period_s, each alert change), and
+// /hull/imu from HRM while no other IMU is on the bus (nodes/bridge/hrm_roll.hpp).
+//
+// Time: work(t) takes the bridge's clock [s] — Unix time for a live node (the wall clock), the
+// /clock time with use_sim_time, the data time under the in-process voyage and replay. The
+// sentences' time fields and the tag blocks' c: are this time (sim time reads as 1970-01-01).
+//
+// Threading: everything on the thread that calls spinOnce()/work()/run(). Bad input (a malformed
+// datagram or sentence, an out-of-range warning) is counted with its reason, never thrown.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "nodes/bridge/alert_mirror.hpp"
+#include "nodes/bridge/alert_publisher.hpp"
+#include "nodes/bridge/hrm_roll.hpp"
+#include "nodes/bridge/iec61162_450.hpp"
+#include "nodes/bridge/signalk_client.hpp"
+#include "nodes/transport/inprocess_transport.hpp"
+#include "nodes/transport/transport.hpp"
+
+namespace holdwatch::bridge {
+
+struct BridgeAppConfig {
+  AlertPublisherConfig alerts;  ///< talker, mnemonic, ALC/HBT periods, legacy ALR (epoch: see Time)
+  std::string source_id;        ///< tag block s:; empty: talker + "0001"
+  iec450::Endpoint destination;  ///< where the datagrams go (port must be > 0)
+  /// ACN/HRM input (127.0.0.1 unless configured; port 0: an ephemeral port); none when empty.
+  std::optional<iec450::Endpoint> listen;
+  bool signalk = false;  ///< push to a Signal K server (connect at start, throw when it fails)
+  signalk::ClientConfig signalk_config;
+  double signalk_period_s = 1.0;  ///< cargo values at most this often [s]
+  std::vector<int> holds;  ///< hold numbers k of /cargo/<k>/state (Signal K cargo values)
+  bool hrm_roll = true;    ///< HRM becomes /hull/imu while no IMU is present
+  HrmRollConfig hrm;
+  nodes::transport::Qos sensor_qos = nodes::transport::Qos::kSensorData;  ///< of /hull/imu
+  bool use_sim_time = false;  ///< run(): the clock is /clock
+};
+
+struct BridgeAppStats {
+  std::uint64_t warnings_received = 0, warnings_rejected = 0;
+  std::uint64_t datagrams_sent = 0, sentences_sent = 0, send_failures = 0;
+  std::uint64_t alf_sent = 0, alc_sent = 0, hbt_sent = 0, alr_sent = 0, arc_sent = 0;
+  std::uint64_t datagrams_received = 0, datagrams_rejected = 0, sentences_ignored = 0;
+  std::uint64_t acn_received = 0, acn_accepted = 0, acn_refused = 0, acn_rejected = 0;
+  std::uint64_t acks_published = 0;
+  std::uint64_t hrm_received = 0, hrm_rejected = 0, imu_from_hrm = 0;
+  std::uint64_t signalk_commands = 0, signalk_failures = 0, signalk_updates = 0;
+  std::string last_problem;  ///< the latest rejection or failure, with its reason
+};
+
+class BridgeApp {
+ public:
+  /// Subscribes, opens the sockets and (if configured) connects to Signal K. Throws
+  /// std::invalid_argument for a bad configuration, std::runtime_error when a socket cannot be
+  /// opened or the Signal K server cannot be reached.
+  BridgeApp(nodes::transport::Transport& transport, BridgeAppConfig config);
+  BridgeApp(const BridgeApp&) = delete;
+  BridgeApp& operator=(const BridgeApp&) = delete;
+
+  /// Spins the transport once (callbacks fold in the inputs), then work(t).
+  std::size_t spinOnce(double t);
+  /// Reads what arrived on the listen port and from Signal K, then sends what is due at t [s].
+  void work(double t);
+  /// Live loop: spin, work(now()), until `stop`, `duration_s` of the bridge's clock after its
+  /// start (> 0), or `idle_timeout_s` of wall time without any warning (> 0; exit status 2).
+  int run(const std::atomic<bool>* stop, double duration_s = 0, double idle_timeout_s = 0);
+  /// The live clock [s]: Unix time, or the newest /clock with use_sim_time (< 0 before one).
+  double now() const;
+
+  // Inputs (what the subscriptions and the socket call; public for tests).
+  void on_warning(const nodes::msg::StabilityWarning& w);
+  void on_datagram(std::string_view datagram, double t);
+  void on_sentence(std::string_view line, double t);
+
+  /// The bound listen port (0 without one).
+  int listen_port() const;
+  const BridgeAppStats& stats() const { return stats_; }
+  const AlertMirror& alerts() const { return mirror_; }
+  const HrmRoll& hrm() const { return hrm_; }
+  const BridgeAppConfig& config() const { return config_; }
+
+ private:
+  void send(const Message& m, double t);
+  void publish_signalk(double t);
+  void start_hrm();
+  void problem(const std::string& what);
+
+  nodes::transport::Transport& transport_;
+  BridgeAppConfig config_;
+  AlertMirror mirror_;
+  AlertPublisher publisher_;
+  iec450::Framer framer_;
+  std::unique_ptr<iec450::UdpSocket> out_;
+  std::unique_ptr<iec450::UdpSocket> in_;
+  std::unique_ptr<signalk::SignalKClient> signalk_;
+  std::map<int, nodes::msg::CargoState> states_;  ///< latest per hold
+  bool states_new_ = false;
+  double predicted_heel_rad_ = 0;
+  double next_signalk_ = -1e300;
+  HrmRoll hrm_;
+  bool hrm_started_ = false;
+  bool foreign_imu_ = false;  ///< another node's IMU sample arrived since the last work()
+  std::vector<nodes::msg::TimeNs> own_imu_stamps_;  ///< recent HRM samples (to tell ours apart)
+  nodes::msg::TimeNs clock_ns_ = -1;
+  BridgeAppStats stats_;
+  double last_input_wall_ = 0;
+};
+
+/// The bridge on the bus of an in-process voyage or replay (`holdwatch voyage|replay --bridge`,
+/// holdwatch_bridge_node --transport inprocess): attach() is a nodes::BusAttachment
+/// (nodes/voyage.hpp) that joins the bus with its own endpoint and a BridgeApp, spun after every
+/// slice at the data time.
+class InProcessBridge {
+ public:
+  explicit InProcessBridge(BridgeAppConfig config) : config_(std::move(config)) {}
+  std::function<void(double)> attach(const std::shared_ptr<nodes::transport::InProcessBus>& bus);
+  /// The app once attached (else null).
+  const BridgeApp* app() const { return app_.get(); }
+
+ private:
+  BridgeAppConfig config_;
+  std::unique_ptr<nodes::transport::InProcessTransport> endpoint_;
+  std::unique_ptr<BridgeApp> app_;  // declared after the endpoint: destroyed first
+};
+
+/// One line of counters ("12 datagrams: 8 ALF, ...; ACN 1 accepted ...") for logs.
+std::string summary(const BridgeAppStats& s);
+
+}  // namespace holdwatch::bridge

@@ -1,0 +1,41 @@
+// Command-line options of the bridge, shared by holdwatch_bridge_node and by `holdwatch voyage`
+// and `holdwatch replay`, which run the bridge in-process when given --bridge.
+//
+//   --bridge <addr:port>            destination of the IEC 61162-450 datagrams (on board the BAM
+//                                   groups; in tests 127.0.0.1)
+//   --bridge-listen <[addr:]port>   UDP port for ACN commands and HRM sentences (the address
+//                                   defaults to 127.0.0.1; 0.0.0.0 listens on every interface)
+//   --bridge-alr                    also the legacy ALR sentence
+//   --bridge-talker <XX>            talker identifier (default II); --bridge-source <XXnnnn> tag
+//                                   block s: (default talker + 0001)
+//   --bridge-alc-period <s>         cyclic alert list period (default 30)
+//   --bridge-hbt-period <s>         heartbeat period (default 60; 0: none)
+//   --bridge-signalk <host:port>    also push to a Signal K server
+//   --bridge-no-hrm-roll            do not turn HRM into /hull/imu
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "nodes/bridge/bridge_app.hpp"
+
+namespace holdwatch::bridge {
+
+struct BridgeOptions {
+  bool enabled = false;  ///< --bridge was given
+  BridgeAppConfig config;
+};
+
+/// Takes the bridge options out of `args` into `out` and returns the other arguments in order.
+/// Throws std::invalid_argument naming the option and the reason (missing value, bad address or
+/// port, a bridge option without --bridge).
+std::vector<std::string> take_bridge_options(const std::vector<std::string>& args, BridgeOptions* out);
+
+/// "addr:port" (or "port" when default_address is not empty) as an endpoint; throws
+/// std::invalid_argument naming `option` for a malformed IPv4 address or a port outside 0-65535.
+iec450::Endpoint parse_endpoint(const std::string& option, const std::string& text,
+                                const std::string& default_address = "");
+
+std::string bridge_usage();
+
+}  // namespace holdwatch::bridge

@@ -23,7 +23,7 @@ static int predictor_main(int argc, char** argv) {
   c.node_name = o.node_name;
   c.sensor_qos = o.reliable_sensors ? hn::transport::Qos::kReliable : hn::transport::Qos::kSensorData;
   if (o.transport == "inprocess") {
-    hn::run_voyage(scene, hn::VoyageConfig{o.duration_s, 0.1, o.real_time, o.rate, c},
+    hn::run_voyage(scene, hn::VoyageConfig{o.duration_s, 0.1, o.real_time, o.rate, c, {}},
                    [](const auto& w) { std::printf("%s\n", hn::describe(w).c_str()); });
     return 0;
   }

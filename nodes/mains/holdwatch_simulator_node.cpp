@@ -14,7 +14,7 @@ static int simulator_main(int argc, char** argv) {
   const holdwatch::scene::Scene scene = holdwatch::scene::load_scene(o.scene_file, o.overrides);
   hn::install_stop_handlers();
   if (o.transport == "inprocess") {
-    hn::VoyageConfig vc{o.duration_s, 0.1, o.real_time, o.rate, {}};
+    hn::VoyageConfig vc{o.duration_s, 0.1, o.real_time, o.rate, {}, {}};
     hn::run_voyage(scene, vc, [](const auto& w) { std::printf("%s\n", hn::describe(w).c_str()); });
     return 0;
   }

@@ -45,3 +45,22 @@ target_compile_definitions(test_bridge_app PRIVATE HOLDWATCH_BRIDGE_TEST_DIR="${
                            HOLDWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 holdwatch_project_target(test_bridge_app)
 gtest_discover_tests(test_bridge_app DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS "nodes;bridge")
+
+# The bridge end to end as processes (bridge_nodes_test.cpp): over ROS 1 with simulator,
+# predictor and bridge nodes, and `holdwatch replay --bridge` in-process. Run alone, like the
+# other node-process tests.
+if(TARGET holdwatch_bag_apps)
+  add_executable(test_bridge_nodes bridge_nodes_test.cpp)
+  target_link_libraries(test_bridge_nodes PRIVATE holdwatch_bridge holdwatch_transport holdwatch_test_support GTest::gtest_main)
+  target_compile_definitions(test_bridge_nodes PRIVATE HOLDWATCH_BRIDGE_TEST_DIR="${bridge_test_dir}"
+    HOLDWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
+    HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>"
+    HOLDWATCH_BRIDGE_NODE="$<TARGET_FILE:holdwatch_bridge_node>"
+    HOLDWATCH_CLI="$<TARGET_FILE:holdwatch>"
+    $<$<TARGET_EXISTS:holdwatch_transport_ros>:HOLDWATCH_HAVE_ROS=1>)
+  add_dependencies(test_bridge_nodes holdwatch_simulator_node holdwatch_predictor_node holdwatch_bridge_node holdwatch)
+  holdwatch_project_target(test_bridge_nodes)
+  gtest_discover_tests(test_bridge_nodes DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 300 LABELS "nodes;bridge" RUN_SERIAL TRUE)
+endif()

@@ -195,7 +195,7 @@ void BridgeApp::send(const Message& m, double t) {
 
 void BridgeApp::publish_signalk(double t) {
   if (!signalk_) return;
-  for (const signalk::DisplayCommand& c : signalk_->poll(t, std::chrono::milliseconds(1))) {
+  for (const signalk::DisplayCommand& c : signalk_->poll(t, std::chrono::milliseconds(0))) {
     ++stats_.signalk_commands;
     if (!c.result.accepted) problem("Signal K " + c.path + ": " + c.result.reason);
   }

@@ -4,6 +4,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <random>
@@ -87,9 +88,9 @@ bool WebSocketClient::connect(const std::string& host, int port, const std::stri
 bool WebSocketClient::read_exact(std::size_t n, std::string* out, std::chrono::steady_clock::time_point deadline) {
   while (buffer_.size() < n) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) return false;
+    // At or past the deadline, still take what has already arrived (a zero timeout polls).
     pollfd p{fd_, POLLIN, 0};
-    if (poll(&p, 1, static_cast<int>(left.count())) <= 0) return false;
+    if (poll(&p, 1, static_cast<int>(std::max<long long>(0, left.count()))) <= 0) return false;
     char buf[8192];
     const ssize_t got = recv(fd_, buf, sizeof buf, 0);
     if (got <= 0) return false;
@@ -139,27 +140,27 @@ std::optional<std::string> WebSocketClient::receive_text(std::chrono::millisecon
   while (fd_ >= 0) {
     std::string h;
     if (!read_exact(2, &h, deadline)) return std::nullopt;
+    // A frame that started arriving is read to its end (up to 5 s more) so the stream stays
+    // aligned even when the caller's timeout is short.
+    const auto frame_deadline = std::max(deadline, std::chrono::steady_clock::now() + std::chrono::seconds(5));
     const auto b0 = static_cast<unsigned char>(h[0]);
     const auto b1 = static_cast<unsigned char>(h[1]);
     std::uint64_t n = b1 & 0x7F;
     std::string ext;
     if (n == 126) {
-      if (!read_exact(2, &ext, deadline)) return std::nullopt;
+      if (!read_exact(2, &ext, frame_deadline)) return std::nullopt;
       n = (static_cast<unsigned char>(ext[0]) << 8u) | static_cast<unsigned char>(ext[1]);
     } else if (n == 127) {
-      if (!read_exact(8, &ext, deadline)) return std::nullopt;
+      if (!read_exact(8, &ext, frame_deadline)) return std::nullopt;
       n = 0;
       for (char c : ext) n = (n << 8u) | static_cast<unsigned char>(c);
     }
     std::string mask;
     if (b1 & 0x80) {
-      if (!read_exact(4, &mask, deadline)) return std::nullopt;
+      if (!read_exact(4, &mask, frame_deadline)) return std::nullopt;
     }
     std::string payload;
-    // A frame that started arriving is read to its end (up to 5 s more) so the stream stays
-    // aligned even when the caller's timeout is short.
-    if (!read_exact(static_cast<std::size_t>(n), &payload, std::max(deadline, std::chrono::steady_clock::now() +
-                                                                                std::chrono::seconds(5)))) {
+    if (!read_exact(static_cast<std::size_t>(n), &payload, frame_deadline)) {
       error_ = "truncated frame";
       return std::nullopt;
     }

@@ -13,7 +13,9 @@
 #include <fstream>
 #include <thread>
 
+#include "nodes/bridge/bridge_app.hpp"
 #include "nodes/bridge/http_client.hpp"
+#include "nodes/transport/inprocess_transport.hpp"
 #include "process.hpp"
 
 namespace holdwatch::bridge::signalk {
@@ -190,6 +192,61 @@ TEST_F(SignalKTest, SilenceOnTheDisplayThenTheAlarmSoundsAgain) {
     return v["value"]["bamState"] == "active-unacknowledged" && !v["value"]["status"]["silenced"].get<bool>();
   });
   EXPECT_EQ(again["value"]["method"], json::array({"visual", "sound"}));
+}
+
+// The bridge node's path: a warning on /stability/warning and a cargo state on /cargo/1/state
+// reach the server through BridgeApp; the display's acknowledgement comes back as /stability/ack
+// (the predictor's alert manager then moves the alert).
+TEST_F(SignalKTest, BridgeNodeForwardsTheDisplaysAcknowledgementAsAck) {
+  namespace msg = nodes::msg;
+  namespace tr = nodes::transport;
+  auto bus = std::make_shared<tr::InProcessBus>();
+  tr::InProcessTransport predictor_side(bus), bridge_endpoint(bus);
+  std::vector<msg::StabilityAck> acks;
+  predictor_side.subscribe(tr::topics::stabilityAck(), [&](const msg::StabilityAck& a) { acks.push_back(a); });
+  iec450::UdpSocket sink(iec450::Endpoint{"127.0.0.1", 0});
+  BridgeAppConfig c;
+  c.destination = {"127.0.0.1", sink.port()};
+  c.holds = {3};
+  c.signalk = true;
+  c.signalk_config.port = server_.port();
+  BridgeApp bridge(bridge_endpoint, c);
+  msg::StabilityWarning w;
+  w.header.stamp_ns = 5000000000LL;
+  w.priority = msg::AlertPriority::kWarning;
+  w.state = msg::AlertState::kActiveUnacknowledged;
+  w.alert_id = 9103;
+  w.instance = 3;
+  w.revision = 1;
+  w.text = "CARGO LIQUEFIED HOLD 3";
+  w.cause = "liquefied fraction of hold 3 0.62, threshold 0.5";
+  w.source_quantity = "cargo_liquefied";
+  predictor_side.publish(tr::topics::stabilityWarning(), w);
+  msg::CargoState st;
+  st.hold_index = 3;
+  st.liquefied_fraction = 0.62;
+  st.cargo_moment_nm = 2.5e7;
+  predictor_side.publish(tr::topics::cargoState(3), st);
+  bridge.spinOnce(5);
+  constexpr const char* kNotif = "/signalk/v1/api/vessels/self/notifications/cargo/hold3/cargoLiquefied";
+  const json n = wait_for(kNotif, [](const json& v) { return v["value"]["state"] == "warn"; });
+  EXPECT_EQ(n["value"]["bamState"], "active-unacknowledged");
+  const json lf = wait_for("/signalk/v1/api/vessels/self/environment/cargo/hold3/liquefiedFraction",
+                           [](const json& v) { return v.contains("value"); });
+  EXPECT_DOUBLE_EQ(lf["value"].get<double>(), 0.62);
+  const HttpResponse ack = http_request("127.0.0.1", server_.port(), "POST",
+                                        "/signalk/v2/api/notifications/" + n["value"]["id"].get<std::string>() + "/acknowledge");
+  ASSERT_EQ(ack.status, 200) << ack.body << ack.error;
+  for (int i = 0; i < 250 && acks.empty(); ++i) {
+    bridge.spinOnce(6);
+    predictor_side.spinOnce();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(acks.size(), 1u) << bridge.stats().last_problem;
+  EXPECT_EQ(acks[0].alert_id, 9103);
+  EXPECT_EQ(acks[0].instance, 3);
+  EXPECT_EQ(acks[0].command, msg::AckCommand::kAcknowledge);
+  EXPECT_EQ(bridge.stats().signalk_commands, 1u);
 }
 
 TEST(SignalKPaths, NamesAndStates) {

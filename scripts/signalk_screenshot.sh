@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# "A look for a person": starts a Signal K server in a loopback-only network namespace, pushes
-# a cargo-liquefaction alarm with holdwatch's own Signal K client (holdwatch_signalk_demo), and
-# takes a headless chromium screenshot of a Signal K web page showing it.
+# "A look for a person": starts a Signal K server in a loopback-only network namespace, replays a
+# bag (default bags/rapid_liquefaction_heel.bag) with the bridge in-process pushing its cargo
+# values and alerts to the server (`holdwatch replay --bridge ... --bridge-signalk ...`), and
+# takes a headless chromium screenshot of a Signal K web page showing the liquefaction alarm.
+# A build without bag support pushes one alarm with holdwatch_signalk_demo instead.
 #
 #   scripts/signalk_screenshot.sh [out.png] [page]
 #     out.png  default: reports/signalk_alarm.png
 #     page     URL path on the server, default /@mxtommy/kip/ (KIP: alarm list with MUTE/ACK);
 #              /admin/#/databrowser and /@signalk/freeboard-sk/ render too
-#   HOLDWATCH_BUILD_DIR  build folder with nodes/bridge/holdwatch_signalk_demo (default: build)
+#   HOLDWATCH_BUILD_DIR  build folder with cli/holdwatch (default: build)
+#   HOLDWATCH_SCREENSHOT_BAG  the bag to replay
 #
 # Network: everything runs inside `unshare -n` with only `lo` up, so the server's listeners and
 # any multicast it might try cannot reach a real network. mDNS, the app store and the MFD
@@ -29,7 +32,9 @@ page=$2
 ip link set lo up
 build=${HOLDWATCH_BUILD_DIR:-$repo/build}
 demo=$build/nodes/bridge/holdwatch_signalk_demo
-[ -x "$demo" ] || { echo "signalk_screenshot: $demo not built" >&2; exit 1; }
+holdwatch=$build/cli/holdwatch
+bag=${HOLDWATCH_SCREENSHOT_BAG:-$repo/bags/rapid_liquefaction_heel.bag}
+[ -x "$holdwatch" ] || [ -x "$demo" ] || { echo "signalk_screenshot: neither $holdwatch nor $demo built" >&2; exit 1; }
 work=$(mktemp -d /tmp/holdwatch_sk_shot.XXXXXX)
 server_pid=""
 cleanup() {
@@ -57,7 +62,14 @@ for _ in $(seq 1 300); do
   kill -0 "$server_pid" 2>/dev/null || { cat "$work/server.log" >&2; exit 1; }
   sleep 0.1
 done
-"$demo" --port "$port" --hold 1
+# The IEC 61162-450 datagrams of the replay go to a port nobody listens on (inside the namespace).
+replay_usage=$([ -x "$holdwatch" ] && "$holdwatch" replay 2>&1 || true)
+if [ -x "$holdwatch" ] && [[ "$replay_usage" != *"no bag support"* ]]; then
+  "$holdwatch" replay "$bag" --out "$work/replay" --quiet --no-plot \
+    --bridge 127.0.0.1:60001 --bridge-signalk "127.0.0.1:$port"
+else
+  "$demo" --port "$port" --hold 1
+fi
 # Chromium has been seen to hang now and then under parallel load: bound it and retry once.
 shot() {
   rm -rf "$work/chromium" && mkdir -p "$work/chromium"

@@ -91,7 +91,8 @@ void BridgeApp::on_warning(const msg::StabilityWarning& w) {
 
 void BridgeApp::on_datagram(std::string_view d, double t) {
   ++stats_.datagrams_received;
-  if (d.size() >= iec450::kHeaderSize && d.compare(0, iec450::kHeaderSize, std::string_view(iec450::kHeader, iec450::kHeaderSize)) == 0) {
+  const std::string_view header(iec450::kHeader, iec450::kHeaderSize);
+  if (d.size() >= header.size() && d.compare(0, header.size(), header) == 0) {
     const nmea::Parsed<std::vector<iec450::Line>> lines = iec450::decode_datagram(d);
     if (!lines) {
       ++stats_.datagrams_rejected;

@@ -3,19 +3,19 @@
 //
 // Mechanism: the bridge node turns HRM into msg::Imu samples on /hull/imu, so the predictor
 // needs no second input path; the bridge publishes them only while no other node's IMU sample
-// has been seen for `imu_absent_s`, counted from the first HRM on (a real IMU always wins). An inclinometer reports the roll as
-// statistics of the last cycles, not as a time series, so the samples are a reconstruction: a
-// roll of the reported period about the reported heel, reaching the starboard amplitude on the
-// starboard half-cycle and the port amplitude on the port half-cycle (amplitudes taken about
-// the heel),
+// has been seen for `imu_absent_s`, counted from the first HRM on (a real IMU always wins).
+// An inclinometer reports the roll as statistics of the last cycles, not as a time series, so
+// the samples are a reconstruction: a roll of the reported period about the reported heel,
+// reaching the starboard amplitude on the starboard half-cycle and the port amplitude on the
+// port half-cycle (amplitudes taken about the heel),
 //   phi(t) = heel + A(theta) sin(theta),  dtheta/dt = 2 pi / T,  A = A_stbd if sin > 0 else A_port,
 // with the phase carried on continuously when a new HRM changes T or A; HRM has no phase, so
-// each run of samples starts at theta = 0 (at the heel). This drives the
-// predictor's cargo models with the measured roll amplitude, period and list (what shears the
-// cargo) and its roll identification with the measured period; the true roll's irregularity
-// is lost and the roll identification sees a lightly damped narrow-band roll. Samples say so:
-// orientation, rate and acceleration covariances are -1 ("not provided": the predictor flags
-// them, imu_covariance_not_provided in /diagnostics), and the specific force is zero, so the
+// each run of samples starts at theta = 0 (at the heel). This drives the predictor's cargo
+// models with the measured roll amplitude, period and list (what shears the cargo) and its roll
+// identification with the measured period; the true roll's irregularity is lost and the roll
+// identification sees a lightly damped narrow-band roll. Samples say so: orientation, rate and
+// acceleration covariances are -1 ("not provided": the predictor flags them,
+// imu_covariance_not_provided in /diagnostics), and the specific force is zero, so the
 // predictor drives the cargo with gravity and the roll alone (no accelerometer).
 // Without a roll period or amplitude (null fields) the samples hold the heel with zero rate. An
 // HRM with status V, or none for `stale_s`, stops the samples (the predictor then sees its IMU

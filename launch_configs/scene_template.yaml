@@ -181,6 +181,8 @@ waves:
 #     settle_time_s: 6.0      # settling of the reduced model [s], default cargo.fill.settle_time_s
 #     liquefaction_interval_steps: 5   # liquefaction update every k steps, 1..1000
 #     dt_of_stable_limit: 0.7 # time step as a share of the stable limit, (0, 1]
+#     hardening_scale: 1.0    # K_G^p of the reduced model over the simulator's: the coarse-graining
+#                             # rule for the compaction rate, calibrated per scene (see bags/README.md)
 #     dt_s: 0.005             # or an explicit time step [s] (refused above the stable limit)
 #   pressure_sensors:         # installed transducers the predictor assimilates
 #     - {hold: 3, index: 0, y_m: 0.0, z_m: -6.8, radius_m: 2.0}   # index j, position [m],
@@ -202,6 +204,14 @@ waves:
 #     min_off_time_s: 30            # and be clear this long to clear [s]
 #     escalation_time_s: 300        # unacknowledged warning -> alarm [s]
 #   use_accelerometer: true   # drive the model with the IMU's specific force (sway, heave)
+#   motion_filter:            # Kalman filter of the IMU roll before it drives the models
+#                             # (sim_core/predictor/motion_filter.hpp: the roll acceleration
+#                             # shakes the cargo, so sensor noise must not reach it)
+#     enabled: true
+#     roll_noise_rad: 0.0005        # orientation noise std the filter assumes [rad]
+#     roll_rate_noise_rad_s: 0.001  # gyro noise std [rad/s]
+#     jerk_density: 2.0e-4          # white-jerk spectral density: the filter's bandwidth [rad^2/s^5]
+#     accel_time_constant_s: 0.1    # low-pass of the specific force [s]
 # Simulated sensors (physics.md 6, scene/sensor_schema.cpp); need a dynamic hull. What is not
 # named is not built. The simulator node publishes them on /hull/imu and
 # /hold/<hold>/pore_pressure/<index>; each sensor draws from its own seeded stream.

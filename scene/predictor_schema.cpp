@@ -38,6 +38,7 @@ void read_predictor(YamlReader& root, Scene& scene) {
   const int interval = static_cast<int>(mr.integer("liquefaction_interval_steps", 5, 1, 1000));
   const auto dt = mr.optional_number("dt_s", Range::positive());
   const double dt_of_limit = mr.number("dt_of_stable_limit", 0.7, Range::open_closed(0.0, 1.0));
+  const double hardening_scale = mr.number("hardening_scale", 1.0, Range::positive());
   mr.finish();
 
   std::vector<predictor::SensorPlacement> placements;
@@ -73,6 +74,7 @@ void read_predictor(YamlReader& root, Scene& scene) {
     if (h.with_liquefaction) {
       h.liquefaction = *scene.liquefaction;
       h.liquefaction.update_interval_steps = interval;
+      h.liquefaction.ubcsand.k_g_p *= hardening_scale;
     }
     h.hold_length = hd.length * hd.count;
     for (std::size_t i = 0; i < placements.size(); ++i) {
@@ -135,6 +137,14 @@ void read_predictor(YamlReader& root, Scene& scene) {
   def.forecast.heel_threshold = def.alerts.heel_limit;
   def.forecast.residual_area_threshold = def.alerts.residual_area_min;
   def.use_accelerometer = r.boolean("use_accelerometer", true);
+  YamlReader mf = r.map("motion_filter");
+  def.motion_filter.enabled = mf.boolean("enabled", true);
+  def.motion_filter.roll_noise = mf.number("roll_noise_rad", def.motion_filter.roll_noise, Range::positive());
+  def.motion_filter.rate_noise = mf.number("roll_rate_noise_rad_s", def.motion_filter.rate_noise, Range::positive());
+  def.motion_filter.jerk_density = mf.number("jerk_density", def.motion_filter.jerk_density, Range::positive());
+  def.motion_filter.accel_time_constant =
+      mf.number("accel_time_constant_s", def.motion_filter.accel_time_constant, Range::positive());
+  mf.finish();
   r.finish();
   scene.predictor = def;
 }

@@ -52,7 +52,7 @@ void hermite(double t0, double x0, double v0, double t1, double x1, double v1, d
 }  // namespace
 
 Predictor::Predictor(const PredictorDef& def)
-    : def_(def), imu_guard_(def.imu_guard), roll_id_(def.roll_identification) {
+    : def_(def), imu_guard_(def.imu_guard), motion_filter_(def.motion_filter), roll_id_(def.roll_identification) {
   if (def_.holds.empty()) throw std::invalid_argument("the predictor needs at least one monitored hold");
   for (const MonitoredHoldDef& h : def_.holds) {
     HoldRuntime rt;
@@ -131,13 +131,18 @@ void Predictor::add_alert_rules() {
 GuardResult Predictor::on_imu(const ImuInput& s, double now) {
   const GuardResult r = imu_guard_.check(s, now);
   if (r.verdict == InputVerdict::kRejected) return r;
-  if (r.issue == InputIssue::kClockReset) knots_ = 0;
+  if (r.issue == InputIssue::kClockReset) {
+    knots_ = 0;
+    motion_filter_.reset();
+  }
+  const MotionEstimate e = motion_filter_.update(s.stamp, s.roll, s.roll_rate, s.accel_y, s.accel_z);
   ImuKnot k;
   k.t = s.stamp;
-  k.roll = s.roll;
-  k.rate = s.roll_rate;
+  k.roll = e.roll;
+  k.rate = e.rate;
+  k.acceleration = e.acceleration;
   k.has_accel = def_.use_accelerometer && std::abs(s.accel_z) > 1.0;
-  k.specific_force = {s.accel_y, s.accel_z};
+  k.specific_force = {e.accel_y, e.accel_z};
   if (knots_ == 0) {
     prev_ = k;
     last_ = k;
@@ -150,14 +155,23 @@ GuardResult Predictor::on_imu(const ImuInput& s, double now) {
     last_ = k;
   }
   ++knots_;
-  roll_id_.add(s.stamp, s.roll);
+  roll_id_.add(s.stamp, e.roll);
   return r;
 }
 
 dem::HoldKinematics Predictor::kinematics_at(double t) const {
   dem::HoldKinematics k;
-  double x = last_.roll, v = last_.rate, a = 0;
-  if (knots_ >= 2) hermite(prev_.t, prev_.roll, prev_.rate, last_.t, last_.roll, last_.rate, t, x, v, a);
+  double x = last_.roll, v = last_.rate, a = last_.acceleration;
+  if (knots_ >= 2 && def_.motion_filter.enabled) {
+    // The filter's own acceleration, interpolated: differentiating an interpolant of filtered
+    // roll and rate twice would bring back the noise the filter removed.
+    const double w = last_.t > prev_.t ? std::clamp((t - prev_.t) / (last_.t - prev_.t), 0.0, 1.0) : 1.0;
+    x = prev_.roll + w * (last_.roll - prev_.roll);
+    v = prev_.rate + w * (last_.rate - prev_.rate);
+    a = prev_.acceleration + w * (last_.acceleration - prev_.acceleration);
+  } else if (knots_ >= 2) {
+    hermite(prev_.t, prev_.roll, prev_.rate, last_.t, last_.roll, last_.rate, t, x, v, a);
+  }
   k.roll = x;
   k.roll_rate = v;
   k.roll_acceleration = a;
@@ -218,8 +232,6 @@ void Predictor::update_nowcast() {
     mass += n.cargo_mass;
   }
   assessment_ = assess_moment(moment, mass > 0 ? dy / mass : 0, mass > 0 ? dz / mass : 0, mass);
-  const double alpha = 1.0 - std::exp(-1.0 / 60.0);
-  mean_cargo_moment_ += alpha * (moment - mean_cargo_moment_);
 }
 
 Assessment Predictor::assess_moment(double total_moment, double dy, double dz, double mass) const {
@@ -259,6 +271,30 @@ double Predictor::model_sensor_pressure(std::size_t hold, const SensorPlacement&
   return n > 0 ? sum / n : nearest;
 }
 
+double Predictor::model_sensor_suction(std::size_t hold, const SensorPlacement& s) const {
+  const dem::CargoModel& m = *holds_[hold].model;
+  const auto* liq = liquefaction::liquefaction_of(m);
+  if (!liq) return 0.0;
+  const liquefaction::SoilWaterParams& sw = liq->def().soil_water;
+  const dem::ParticleArrays& p = m.particles();
+  double sum = 0, best = kInf, nearest = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (liq->liquefied()[i]) continue;
+    const double d = std::hypot(p.y[i] - s.y, p.z[i] - s.z);
+    const double suction = std::min(liquefaction::pore_water_pressure(sw, liq->saturation()[i]), 0.0);
+    if (d <= s.radius) {
+      sum += suction;
+      ++n;
+    }
+    if (d < best) {
+      best = d;
+      nearest = suction;
+    }
+  }
+  return n > 0 ? sum / n : nearest;
+}
+
 GuardResult Predictor::on_pressure(int hold, int index, double stamp, double pressure, double now) {
   for (std::size_t i = 0; i < def_.holds.size(); ++i) {
     if (def_.holds[i].hold != hold) continue;
@@ -282,10 +318,18 @@ void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double measure
   auto* liq = const_cast<liquefaction::CargoLiquefaction*>(liquefaction::liquefaction_of(m));
   if (!liq) return;
   const liquefaction::SoilWaterParams& sw = liq->def().soil_water;
-  const double modelled = model_sensor_pressure(hold, s);
-  // Only the suction range carries saturation information (above S_sat the reading is excess
-  // pore pressure, which the model builds itself).
-  if (measured >= 0 && modelled >= 0) return;
+  // Only the suction range carries saturation information. A reading at or above atmospheric
+  // is a target of zero suction (its excess is pore pressure the model builds itself); the
+  // model's side is the mean suction of its unliquefied particles near the sensor, the ones
+  // the correction can move. (Counting liquefied particles as zero suction instead was tried:
+  // on S1 with three sea seeds it lagged the truth and warned late in two of them.)
+  const double target = std::min(measured, 0.0);
+  const double modelled = model_sensor_suction(hold, s);
+  if (target >= 0 && modelled >= 0) return;
+  // Cargo-wide moisture is only read from suction against suction. When one side is saturated
+  // the difference is local: a liquefied particle's excess pressure near the sensor would
+  // otherwise be taken for a too-wet cargo and drain the whole hold.
+  const bool cargo_wide = target < 0 && modelled < 0;
   const dem::ParticleArrays& p = m.particles();
   // Mean saturation near the sensor and the curve's slope there.
   double s_mean = 0;
@@ -303,7 +347,7 @@ void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double measure
                         liquefaction::pore_water_pressure(sw, s_lo)) / (2 * ds_probe);
   if (!(slope > 0) || !std::isfinite(slope)) return;
   const double gain = 1.0 - std::exp(-dt / def_.assimilation.time_constant);
-  const double ds = std::clamp(gain * (measured - modelled) / slope, -def_.assimilation.max_step,
+  const double ds = std::clamp(gain * (target - modelled) / slope, -def_.assimilation.max_step,
                                def_.assimilation.max_step);
   const double sensors = static_cast<double>(std::max<std::size_t>(1, def_.holds[hold].sensors.size()));
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -312,11 +356,11 @@ void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double measure
     if (liq->liquefied()[i]) continue;
     const bool near = std::hypot(p.y[i] - s.y, p.z[i] - s.z) <= s.radius;
     // The cargo-wide share of this sensor's correction, plus the local remainder near it.
-    const double share = near ? 1.0 : 1.0 / sensors;
+    const double share = near ? 1.0 : (cargo_wide ? 1.0 / sensors : 0.0);
     const double si = std::clamp(liq->saturation()[i] + share * ds, sw.s_res + 1e-6, sw.s_sat);
     liq->set_particle_state(i, si, liq->void_ratio()[i]);
   }
-  holds_[hold].correction += ds / sensors;
+  if (cargo_wide) holds_[hold].correction += ds / sensors;
 }
 
 void Predictor::assess(double t) {
@@ -392,7 +436,10 @@ ForecastResult Predictor::forecast(int members) {
     std::vector<double> moment, heel, residual;
   };
   std::vector<MemberSeries> series(static_cast<std::size_t>(m_count));
-  const double base_moment = mean_cargo_moment_;
+  const RollModelEstimate roll_estimate = roll_id_.estimate();
+  const double shift_window = roll_estimate.valid && roll_estimate.natural_frequency > 0
+                                  ? 2 * kPi / roll_estimate.natural_frequency
+                                  : fd.shift_window;
   const auto run_member = [&](int m) {
     MemberSeries& ms = series[static_cast<std::size_t>(m)];
     ms.liquefied.assign(nh, std::vector<double>(static_cast<std::size_t>(samples), 0.0));
@@ -408,21 +455,46 @@ ForecastResult Predictor::forecast(int members) {
     double moment_change = 0;
     double t = 0;
     int next_sample = 0;
-    const auto record = [&](int k) {
-      double moment = 0, dy = 0, dz = 0, mass = 0;
+    // Mass-weighted CoG shift of the monitored cargo (ship scale), now and averaged over the
+    // last `window` steps: the static heel is that of the settled shift, not of the cargo's
+    // sway within a roll cycle, which a coarse model exaggerates.
+    const auto shift_now = [&](double& dy, double& dz, double& mass) {
+      dy = dz = mass = 0;
       for (std::size_t i = 0; i < nh; ++i) {
-        const dem::CargoObservables o = models[i].observe();
-        const double scale = holds_[i].scale;
-        const double cm = models[i].total_mass() * scale;
-        moment += o.wall_moment * scale;
-        dy += cm * (o.centre_of_gravity.y - holds_[i].cog0.y);
-        dz += cm * (o.centre_of_gravity.z - holds_[i].cog0.z);
+        const dem::Vec2 c = models[i].observe().centre_of_gravity;
+        const double cm = models[i].total_mass() * holds_[i].scale;
+        dy += cm * (c.y - holds_[i].cog0.y);
+        dz += cm * (c.z - holds_[i].cog0.z);
         mass += cm;
+      }
+    };
+    const std::size_t window = static_cast<std::size_t>(std::max(1L, std::lround(shift_window / h)));
+    std::vector<double> window_dy(window, 0.0), window_dz(window, 0.0);
+    double sum_dy = 0, sum_dz = 0, cargo_mass = 0;
+    std::size_t filled = 0, slot = 0;
+    const auto push_shift = [&](double dy, double dz) {
+      sum_dy += dy - window_dy[slot];
+      sum_dz += dz - window_dz[slot];
+      window_dy[slot] = dy;
+      window_dz[slot] = dz;
+      slot = (slot + 1) % window;
+      filled = std::min(filled + 1, window);
+    };
+    double dy0 = 0, dz0 = 0;
+    shift_now(dy0, dz0, cargo_mass);
+    push_shift(dy0, dz0);
+    const auto record = [&](int k) {
+      double moment = 0;
+      for (std::size_t i = 0; i < nh; ++i) {
+        moment += models[i].observe().wall_moment * holds_[i].scale;
         if (const auto* liq = liquefaction::liquefaction_of(models[i])) {
           ms.liquefied[i][static_cast<std::size_t>(k)] = liq->summary().liquefied_fraction;
         }
       }
-      const Assessment a = assess_moment(moment, mass > 0 ? dy / mass : 0, mass > 0 ? dz / mass : 0, mass);
+      const double n = static_cast<double>(filled);
+      const double dy = cargo_mass > 0 ? sum_dy / n / cargo_mass : 0;
+      const double dz = cargo_mass > 0 ? sum_dz / n / cargo_mass : 0;
+      const Assessment a = assess_moment(moment, dy, dz, cargo_mass);
       ms.moment[static_cast<std::size_t>(k)] = moment;
       ms.heel[static_cast<std::size_t>(k)] = a.capsizes ? kPi : a.heel;
       ms.residual[static_cast<std::size_t>(k)] = a.residual_area;
@@ -433,7 +505,6 @@ ForecastResult Predictor::forecast(int members) {
       const double phi = future.advance(moment_change);
       const double rate = (phi - phi_prev) / h;
       const double accel = (phi - 2 * phi_prev + phi_prev2) / (h * h);
-      double moment_now = 0;
       for (std::size_t i = 0; i < nh; ++i) {
         dem::CargoModel& model = models[i];
         const long steps = std::max(1L, std::lround(h / model.dt()));
@@ -447,9 +518,16 @@ ForecastResult Predictor::forecast(int members) {
           model.set_kinematics(k);
           model.step();
         }
-        moment_now += model.observe().wall_moment * holds_[i].scale;
       }
-      moment_change = moment_now - base_moment;
+      // Two-way coupling through the heeling moment of the cargo's shift since the forecast
+      // start (+x roll: g m (-dy cos phi + dz sin phi), as stability::HeelingArm). The measured
+      // roll the future was identified on already holds the cargo's own dynamic reaction and
+      // its present shift; the contact-force noise of a coarse model's wall moment would add a
+      // random roll excitation the real cargo does not make.
+      double dy = 0, dz = 0, mass = 0;
+      shift_now(dy, dz, mass);
+      push_shift(dy, dz);
+      moment_change = def_.gravity * (-(dy - dy0) * std::cos(phi) + (dz - dz0) * std::sin(phi));
       phi_prev2 = phi_prev;
       phi_prev = phi;
       t += h;

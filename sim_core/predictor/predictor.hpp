@@ -5,11 +5,12 @@
 //
 // Design notes
 // * Nowcast: one reduced cargo model (coarse DEM + liquefaction) per monitored hold, integrated
-//   in the hold frame and driven by the measured motion: roll and roll rate from the IMU
-//   (Hermite-interpolated between samples, so the roll acceleration is the interpolant's), and,
-//   when the accelerometer is trusted, the uniform field -f (f the specific force the IMU
-//   measures, which already holds gravity and the sway/heave acceleration). advance_to(t)
-//   brings every hold to the newest sample time.
+//   in the hold frame and driven by the measured motion: roll, roll rate and roll acceleration
+//   from the IMU through the motion filter (motion_filter.hpp: sensor noise differentiated into
+//   roll acceleration shook the models into liquefying), interpolated between samples, and,
+//   when the accelerometer is trusted, the uniform field -f (f the filtered specific force,
+//   which already holds gravity and the sway/heave acceleration). advance() brings every hold
+//   to the newest sample time.
 // * Assimilation (nudging): each pore-pressure reading is compared with the model's pore
 //   pressure at the sensor (mean over the particles within the sensor radius). In the
 //   unsaturated range the difference is turned into a saturation difference through the slope of
@@ -17,12 +18,20 @@
 //   the local correction, every particle of the hold takes the mean correction of its sensors
 //   (the cargo-wide moisture error is the main uncertainty: a wrong declared moisture). The
 //   accumulated cargo-wide correction is the online estimate of the initial-saturation error.
+//   Only suction is compared with suction: a reading at or above atmospheric is a target of
+//   zero suction, the model side leaves excess pore pressure out, and when either side is
+//   saturated the correction stays local (a liquefied particle's excess near a sensor once
+//   drained a whole hold's saturation and stalled its liquefaction).
 //   Nudging was chosen over an ensemble Kalman filter because one DEM per hold is what the
 //   real-time budget affords; the test starts with the moisture wrong by 3 points and checks
 //   that the liquefied fraction converges.
 // * Forecast: copies of the nowcast models run ahead over the horizon, each driven by a seeded
-//   roll future of the identified roll model and coupled two-way through the change of the
-//   total cargo moment; percentiles over members and threshold crossings (probability, time).
+//   roll future of the identified roll model and coupled two-way through the heeling moment of
+//   the cargo's shift since the start (not the wall moment: the measured roll already holds the
+//   cargo's dynamic reaction, and a coarse model's contact noise would excite a roll the real
+//   cargo does not); each member's heel is that of its shift averaged over one identified roll
+//   period (a settled shift, not the sway within a cycle); percentiles over members and
+//   threshold crossings (probability, time).
 //   Members run on up to `threads` threads; results depend only on the state and the seeds.
 // * Assessment: heeling arm from the cargo CoG shift of every monitored hold (ship scale),
 //   static heel, residual area, IS Code on the current condition, Grain Code cargo-shift
@@ -37,6 +46,7 @@
 #include "sim_core/liquefaction/cargo_liquefaction.hpp"
 #include "sim_core/predictor/alert_manager.hpp"
 #include "sim_core/predictor/input_guard.hpp"
+#include "sim_core/predictor/motion_filter.hpp"
 #include "sim_core/predictor/roll_identification.hpp"
 #include "sim_core/stability/criteria.hpp"
 #include "sim_core/stability/gz_curve.hpp"
@@ -80,6 +90,7 @@ struct ForecastDef {
   int threads = 2;
   std::uint64_t seed = 1;
   double output_step = 2.0;    ///< sampling of the forecast series [s]
+  double shift_window = 14.0;  ///< averaging of the cargo shift for the heel when no roll period is identified [s]
   double liquefied_threshold = 0.5;  ///< liquefied fraction counted as "liquefied" [-]
   double heel_threshold = 0.2094;    ///< 12 deg [rad]
   double residual_area_threshold = 0.075;  ///< [m rad]
@@ -106,6 +117,7 @@ struct PredictorDef {
   AlertThresholds alerts;
   ImuGuardDef imu_guard;
   PressureGuardDef pressure_guard;
+  MotionFilterDef motion_filter;
   bool use_accelerometer = true;
   double gravity = 9.81;
 };
@@ -221,7 +233,7 @@ class Predictor {
     std::vector<PressureGuard> guards;
   };
   struct ImuKnot {
-    double t = 0, roll = 0, rate = 0;
+    double t = 0, roll = 0, rate = 0, acceleration = 0;
     dem::Vec2 specific_force{0, 9.81};
     bool has_accel = false;
   };
@@ -229,6 +241,9 @@ class Predictor {
   void update_nowcast();
   Assessment assess_moment(double total_moment, double weighted_dy, double weighted_dz, double mass) const;
   double model_sensor_pressure(std::size_t hold, const SensorPlacement& s) const;
+  /// Mean matrix suction of the unliquefied particles near a sensor (nearest one when none is
+  /// in range), gauge [Pa] <= 0.
+  double model_sensor_suction(std::size_t hold, const SensorPlacement& s) const;
   void nudge(std::size_t hold, const SensorPlacement& s, double measured_gauge, double dt);
   void add_alert_rules();
 
@@ -240,12 +255,12 @@ class Predictor {
   double last_forecast_start_ = -1e300;
   AlertManager alerts_;
   ImuGuard imu_guard_;
+  MotionFilter motion_filter_;
   RollIdentifier roll_id_;
   ImuKnot prev_, last_;
   int knots_ = 0;
   double time_ = 0;
   double last_pressure_time_ = 0;
-  double mean_cargo_moment_ = 0;  ///< running mean of the total moment (forecast reference)
   // Alert rule indices.
   std::vector<int> rule_onset_, rule_liquefied_, rule_forecast_;
   int rule_heel_ = -1, rule_residual_ = -1, rule_is_code_ = -1, rule_heel_forecast_ = -1;

@@ -76,6 +76,11 @@ struct TwinRun {
   double final_truth = 0, final_predicted = 0, worst_tail_error = 0, correction = 0;
   double mean_error = 0;     ///< mean |liquefied fraction error| over the whole run [-]
   double t50_truth = -1, t50_predicted = -1;  ///< time to 50 % liquefied [s]
+  /// Cargo-wide saturation correction when the truth reaches 5 % liquefied: the estimate of the
+  /// initial-saturation error while the bed is still unsaturated. Later the suction of the
+  /// remaining unliquefied particles (the driest) says less about the initial moisture.
+  double correction_at_onset = 0;
+  bool onset = false;
 };
 TwinRun twin(double predictor_saturation, bool assimilate, double seconds, double tail) {
   dem::CargoSceneDef truth_scene = testing::v4_scene();
@@ -107,6 +112,10 @@ TwinRun twin(double predictor_saturation, bool assimilate, double seconds, doubl
     r.mean_error += std::abs(lt - lp);
     ++samples;
     if (r.t50_truth < 0 && lt >= 0.5) r.t50_truth = t;
+    if (!r.onset && lt >= 0.05) {
+      r.onset = true;
+      r.correction_at_onset = p.nowcast()[0].saturation_correction;
+    }
     if (r.t50_predicted < 0 && lp >= 0.5) r.t50_predicted = t;
     if (t > seconds - tail) r.worst_tail_error = std::max(r.worst_tail_error, std::abs(lt - lp));
   }
@@ -119,10 +128,10 @@ TwinRun twin(double predictor_saturation, bool assimilate, double seconds, doubl
 
 void report(const char* label, const TwinRun& blind, const TwinRun& nudged) {
   std::printf("%s: t50 truth %.1f s, blind %.1f s, nudged %.1f s; mean |error| blind %.3f, nudged %.3f; "
-              "final truth %.3f blind %.3f nudged %.3f; saturation correction %+.3f\n",
+              "final truth %.3f blind %.3f nudged %.3f; saturation correction %+.3f at the truth's onset, %+.3f at the end\n",
               label, nudged.t50_truth, blind.t50_predicted, nudged.t50_predicted, blind.mean_error,
               nudged.mean_error, nudged.final_truth, blind.final_predicted, nudged.final_predicted,
-              nudged.correction);
+              nudged.correction_at_onset, nudged.correction);
 }
 
 TEST(Predictor, AssimilationCorrectsAMoistureThreePointsTooLow) {
@@ -131,7 +140,8 @@ TEST(Predictor, AssimilationCorrectsAMoistureThreePointsTooLow) {
   const TwinRun blind = twin(0.443, false, 36, 4);
   const TwinRun nudged = twin(0.443, true, 36, 4);
   report("MC -3 points", blind, nudged);
-  EXPECT_GT(nudged.correction, 0.02) << "the estimate of the saturation error moves up";
+  ASSERT_TRUE(nudged.onset);
+  EXPECT_GT(nudged.correction_at_onset, 0.02) << "the estimate of the saturation error moves up";
   EXPECT_LT(nudged.mean_error, blind.mean_error);
   ASSERT_GT(nudged.t50_truth, 0);
   ASSERT_GT(nudged.t50_predicted, 0);
@@ -143,7 +153,8 @@ TEST(Predictor, AssimilationCorrectsAMoistureThreePointsTooHigh) {
   const TwinRun blind = twin(0.564, false, 36, 4);
   const TwinRun nudged = twin(0.564, true, 36, 4);
   report("MC +3 points", blind, nudged);
-  EXPECT_LT(nudged.correction, -0.02);
+  ASSERT_TRUE(nudged.onset);
+  EXPECT_LT(nudged.correction_at_onset, -0.02) << "the estimate of the saturation error moves down";
   EXPECT_LT(nudged.mean_error, blind.mean_error);
   EXPECT_LT(nudged.worst_tail_error, 0.2);
 }

@@ -134,6 +134,9 @@ GuardResult Predictor::on_imu(const ImuInput& s, double now) {
   if (r.issue == InputIssue::kClockReset) {
     knots_ = 0;
     motion_filter_.reset();
+    axis_acceleration_.clear();
+    axis_next_ = 0;
+    axis_next_time_ = -1e300;
   }
   const MotionEstimate e = motion_filter_.update(s.stamp, s.roll, s.roll_rate, s.accel_y, s.accel_z);
   ImuKnot k;
@@ -156,7 +159,26 @@ GuardResult Predictor::on_imu(const ImuInput& s, double now) {
   }
   ++knots_;
   roll_id_.add(s.stamp, e.roll);
+  if (k.has_accel && def_.forecast.enabled) record_axis_acceleration(k);
   return r;
+}
+
+void Predictor::record_axis_acceleration(const ImuKnot& k) {
+  const double h = def_.roll_identification.step;
+  if (k.t < axis_next_time_) return;
+  const std::size_t capacity =
+      static_cast<std::size_t>(std::max(1L, std::lround(def_.forecast.motion_memory / h)));
+  const double c = std::cos(k.roll), sn = std::sin(k.roll);
+  const dem::Vec2 a{c * k.specific_force.y - sn * k.specific_force.z,
+                    sn * k.specific_force.y + c * k.specific_force.z - def_.gravity};
+  if (axis_acceleration_.size() < capacity) {
+    axis_acceleration_.push_back(a);
+  } else {
+    axis_acceleration_[axis_next_] = a;
+    axis_next_ = (axis_next_ + 1) % capacity;
+  }
+  axis_next_time_ = (axis_next_time_ < -1e299 ? k.t : axis_next_time_) + h;
+  if (axis_next_time_ <= k.t) axis_next_time_ = k.t + h;
 }
 
 dem::HoldKinematics Predictor::kinematics_at(double t) const {
@@ -451,6 +473,24 @@ ForecastResult Predictor::forecast(int members) {
     for (const HoldRuntime& h : holds_) models.push_back(*h.model);
     RollFuture future(roll_id_, def_.ship.roll_inertia, fd.seed * 1000003ULL + static_cast<std::uint64_t>(m));
     const double h = future.step();
+    // Sway and heave: blocks of the measured roll-axis acceleration, drawn at seeded random
+    // offsets (a block bootstrap keeps its spectrum within a block; the roll future is drawn
+    // separately, so their correlation is lost). Without a record the hold only rolls.
+    Random blocks(fd.seed * 7919ULL + 104729ULL * static_cast<std::uint64_t>(m + 1));
+    const std::size_t recorded = axis_acceleration_.size();
+    const std::size_t block = static_cast<std::size_t>(std::max(1L, std::lround(fd.motion_block / h)));
+    std::size_t block_left = 0, block_at = 0;
+    const auto next_axis_acceleration = [&]() -> dem::Vec2 {
+      if (recorded == 0) return {0, 0};
+      if (block_left == 0) {
+        block_at = static_cast<std::size_t>(blocks.uniform() * static_cast<double>(recorded)) % recorded;
+        block_left = std::min(block, recorded);
+      }
+      const dem::Vec2 a = axis_acceleration_[(axis_next_ + block_at) % recorded];
+      block_at = (block_at + 1) % recorded;
+      --block_left;
+      return a;
+    };
     double phi_prev = last_.roll, phi_prev2 = last_.roll;
     double moment_change = 0;
     double t = 0;
@@ -505,6 +545,7 @@ ForecastResult Predictor::forecast(int members) {
       const double phi = future.advance(moment_change);
       const double rate = (phi - phi_prev) / h;
       const double accel = (phi - 2 * phi_prev + phi_prev2) / (h * h);
+      const dem::Vec2 axis = next_axis_acceleration();
       for (std::size_t i = 0; i < nh; ++i) {
         dem::CargoModel& model = models[i];
         const long steps = std::max(1L, std::lround(h / model.dt()));
@@ -515,6 +556,7 @@ ForecastResult Predictor::forecast(int members) {
           k.roll = phi_prev + w * (phi - phi_prev);
           k.roll_rate = rate;
           k.roll_acceleration = accel;
+          k.origin_acceleration = axis;
           model.set_kinematics(k);
           model.step();
         }

@@ -91,6 +91,8 @@ struct ForecastDef {
   std::uint64_t seed = 1;
   double output_step = 2.0;    ///< sampling of the forecast series [s]
   double shift_window = 14.0;  ///< averaging of the cargo shift for the heel when no roll period is identified [s]
+  double motion_memory = 120;  ///< measured sway/heave acceleration the members resample [s]
+  double motion_block = 10;    ///< block length of that resampling [s]
   double liquefied_threshold = 0.5;  ///< liquefied fraction counted as "liquefied" [-]
   double heel_threshold = 0.2094;    ///< 12 deg [rad]
   double residual_area_threshold = 0.075;  ///< [m rad]
@@ -238,6 +240,7 @@ class Predictor {
     bool has_accel = false;
   };
   dem::HoldKinematics kinematics_at(double t) const;
+  void record_axis_acceleration(const ImuKnot& k);
   void update_nowcast();
   Assessment assess_moment(double total_moment, double weighted_dy, double weighted_dz, double mass) const;
   double model_sensor_pressure(std::size_t hold, const SensorPlacement& s) const;
@@ -259,6 +262,11 @@ class Predictor {
   RollIdentifier roll_id_;
   ImuKnot prev_, last_;
   int knots_ = 0;
+  // Roll-axis acceleration (world frame, gravity removed) from the filtered specific force,
+  // sampled on the roll identification's step: the forecast members' sway and heave.
+  std::vector<dem::Vec2> axis_acceleration_;
+  std::size_t axis_next_ = 0;
+  double axis_next_time_ = -1e300;
   double time_ = 0;
   double last_pressure_time_ = 0;
   // Alert rule indices.

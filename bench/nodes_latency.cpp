@@ -1,6 +1,7 @@
 // Node figures (printed, never asserted): the predictor's CPU use at 100 Hz IMU input, and the
 // latency from an IMU sample published to the /cargo/1/state computed from it, p50/p99, over
-// each transport of this build. Scene: launch_configs/scenes/t1_small_voyage.yaml.
+// each transport of this build (LCM twice: through holdwatch_lcm_hub and through LCM's Java
+// hub). Scene: launch_configs/scenes/t1_small_voyage.yaml.
 //
 //   holdwatch_nodes_bench [seconds]      (default 10 s of 100 Hz IMU per transport)
 //
@@ -100,13 +101,16 @@ Latencies measure(tr::Transport& t, double seconds) {
   t.advertise(topic);
   t.waitForSubscribers(topic.name, 1, std::chrono::seconds(20));
   const auto start = std::chrono::steady_clock::now();
+  const msg::TimeNs start_unix = unix_ns();
   const int n = static_cast<int>(seconds * 100);
   for (int i = 0; i < n; ++i) {
     // Spin while waiting for the next sample time, so a state is timed when it arrives.
     const auto due = start + std::chrono::milliseconds(10 * i);
     while (std::chrono::steady_clock::now() < due) t.spinFor(std::chrono::microseconds(200));
     msg::Imu m;
-    m.header.stamp_ns = unix_ns();
+    // Stamped on the 100 Hz grid (a late send must not bunch the stamps: the predictor's input
+    // guard drops samples closer than its maximum rate); the latency runs from the send.
+    m.header.stamp_ns = start_unix + 10000000LL * i;
     m.header.frame_id = "imu_link";
     const double roll = 0.05 * std::sin(0.45 * 0.01 * i);
     m.orientation.x = std::sin(0.5 * roll);
@@ -139,7 +143,13 @@ int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::stod(argv[1]) : 10.0;
   const holdwatch::scene::Scene scene = holdwatch::scene::load_scene(kScene);
   cpu_at_100_hz(scene);
+  // LCM twice: through the project's hub and through LCM's Java hub (for comparison).
+  std::vector<std::pair<std::string, std::string>> runs;  // label, transport
   for (const std::string& name : tr::availableTransports()) {
+    runs.emplace_back(name, name);
+    if (name == "lcm") runs.emplace_back("lcm-java", name);
+  }
+  for (const auto& [label, name] : runs) {
     ts::TempDir logs;
     std::unique_ptr<ts::RosCore> core;
     std::unique_ptr<ts::LcmHub> hub;
@@ -170,7 +180,7 @@ int main(int argc, char** argv) {
       env = core->env();
       args.insert(args.end(), {"--ros-master", core->masterUri()});
     } else if (name == "lcm") {
-      hub = std::make_unique<ts::LcmHub>();
+      hub = std::make_unique<ts::LcmHub>(label == "lcm" ? ts::LcmHub::Kind::kHoldwatch : ts::LcmHub::Kind::kJava);
       o.lcm.url = hub->url();
       args.insert(args.end(), {"--lcm-url", hub->url()});
     } else {
@@ -181,8 +191,9 @@ int main(int argc, char** argv) {
     ts::ChildProcess predictor(args, env, logs.path() + "/predictor.log");
     // The predictor fills and settles its model; LCM cannot count subscribers.
     std::this_thread::sleep_for(std::chrono::seconds(3));
-    report(name, measure(*t, seconds));
+    report(label, measure(*t, seconds));
     predictor.stop();
+    std::printf("%s", predictor.logTail(600).c_str());
   }
   return 0;
 }

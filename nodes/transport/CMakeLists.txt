@@ -28,3 +28,10 @@ foreach(backend ros lcm dds)
     target_compile_definitions(holdwatch_transport PRIVATE HOLDWATCH_HAVE_${BACKEND}=1)
   endif()
 endforeach()
+
+# The LCM TCP hub with TCP_NODELAY and one write per frame (nodes/mains/holdwatch_lcm_hub.cpp);
+# no LCM library needed, only its wire protocol.
+if(TARGET holdwatch_transport_lcm)
+  add_executable(holdwatch_lcm_hub ${PROJECT_SOURCE_DIR}/nodes/mains/holdwatch_lcm_hub.cpp)
+  holdwatch_project_target(holdwatch_lcm_hub)
+endif()

@@ -4,6 +4,8 @@
 // memq deliver every message in order (the hub does not buffer for clients that connect late),
 // and it cannot tell whether anyone listens, so waitForSubscribers() returns true at once.
 // Callbacks run inside spinOnce()/spinFor() (lcm handleTimeout) on the calling thread.
+// tcpq: TCP_NODELAY on the hub connection (latency); a lost hub is retried every 500 ms, with
+// the subscriptions made again, publishes meanwhile dropped and counted; health() says so.
 #pragma once
 
 #include <memory>
@@ -27,6 +29,7 @@ class LcmTransport final : public Transport {
   bool waitForSubscribers(const std::string& topic, std::size_t count,
                           std::chrono::nanoseconds timeout) override;
   TransportStats stats() const override;
+  TransportHealth health() const override;
 
  private:
   HOLDWATCH_TRANSPORT_DECLARE_OVERRIDES()

@@ -93,6 +93,17 @@ struct TransportStats {
   std::uint64_t rejected = 0;   // refused on publish or dropped on receive (conversion failed)
 };
 
+// The link to the middleware as this endpoint sees it (what the nodes report in /diagnostics).
+// LCM: the tcpq connection to the hub; ROS: the master answering; DDS: the matched peers of
+// each topic (DDS has no server: "connected" stays true, peers lost and found are events).
+struct TransportHealth {
+  bool connected = true;
+  std::uint64_t outages = 0;            // times the server was lost (LCM, ROS) or a peer (DDS)
+  std::uint64_t recoveries = 0;         // times it came back (reconnected, re-registered, rematched)
+  std::uint64_t dropped_offline = 0;    // publishes dropped while not connected (LCM)
+  std::string event;                    // the latest event, for people ("" while none)
+};
+
 namespace detail {
 template <class T>
 struct NonDeduced {
@@ -145,6 +156,8 @@ class Transport {
   virtual bool waitForSubscribers(const std::string& topic, std::size_t count,
                                   std::chrono::nanoseconds timeout) = 0;
   virtual TransportStats stats() const = 0;
+  // Thread-safe. Backends without a server (in-process) always report connected, no events.
+  virtual TransportHealth health() const { return {}; }
 
  protected:
   Transport() = default;

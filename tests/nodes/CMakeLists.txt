@@ -8,6 +8,10 @@ add_library(holdwatch_test_support STATIC support/process.cpp support/servers.cp
 target_include_directories(holdwatch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(holdwatch_test_support PUBLIC holdwatch_transport_inprocess)
 holdwatch_project_target(holdwatch_test_support)
+if(TARGET holdwatch_lcm_hub)
+  target_compile_definitions(holdwatch_test_support PRIVATE HOLDWATCH_LCM_HUB="$<TARGET_FILE:holdwatch_lcm_hub>")
+  add_dependencies(holdwatch_test_support holdwatch_lcm_hub)
+endif()
 
 add_executable(holdwatch_transport_peer support/transport_peer.cpp)
 target_link_libraries(holdwatch_transport_peer PRIVATE holdwatch_transport holdwatch_test_support)

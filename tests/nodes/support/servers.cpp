@@ -8,6 +8,14 @@ namespace holdwatch::test_support {
 
 RosCore::RosCore() : port_(freeTcpPort()) {
   std::filesystem::create_directories(dir_.path() + "/log");
+  start();
+}
+
+void RosCore::stop() {
+  process_.stop(std::chrono::milliseconds(10000));
+}
+
+void RosCore::start() {
   process_ =
       ChildProcess({"roscore", "-p", std::to_string(port_)}, env(), dir_.path() + "/roscore.log");
   if (!waitForTcpPort(port_, std::chrono::milliseconds(20000))) {
@@ -19,7 +27,7 @@ RosCore::RosCore() : port_(freeTcpPort()) {
 }
 
 RosCore::~RosCore() {
-  process_.stop(std::chrono::milliseconds(10000));
+  stop();
 }
 
 std::string RosCore::masterUri() const {
@@ -37,10 +45,28 @@ void RosCore::exportToThisProcess() const {
   for (const auto& [k, v] : env()) setenv(k.c_str(), v.c_str(), 1);
 }
 
-LcmHub::LcmHub() : port_(freeTcpPort()) {
-  process_ = ChildProcess(
-      {"java", "-cp", "/usr/share/java/lcm.jar", "lcm.lcm.TCPService", std::to_string(port_)}, {},
-      dir_.path() + "/lcm_hub.log");
+LcmHub::LcmHub(Kind kind) : kind_(kind), port_(freeTcpPort()) {
+#ifndef HOLDWATCH_LCM_HUB
+  kind_ = Kind::kJava;
+#endif
+  start();
+}
+
+void LcmHub::stop() {
+  process_.stop(std::chrono::milliseconds(10000));
+}
+
+void LcmHub::start() {
+  const std::string port = std::to_string(port_);
+#ifdef HOLDWATCH_LCM_HUB
+  if (kind_ == Kind::kHoldwatch) {
+    process_ = ChildProcess({HOLDWATCH_LCM_HUB, "--port", port}, {}, dir_.path() + "/lcm_hub.log");
+  }
+#endif
+  if (kind_ == Kind::kJava) {
+    process_ = ChildProcess({"java", "-cp", "/usr/share/java/lcm.jar", "lcm.lcm.TCPService", port}, {},
+                            dir_.path() + "/lcm_hub.log");
+  }
   if (!waitForTcpPort(port_, std::chrono::milliseconds(20000))) {
     const std::string log = process_.logTail();
     process_.stop();
@@ -50,7 +76,7 @@ LcmHub::LcmHub() : port_(freeTcpPort()) {
 }
 
 LcmHub::~LcmHub() {
-  process_.stop(std::chrono::milliseconds(10000));
+  stop();
 }
 
 std::string LcmHub::url() const {

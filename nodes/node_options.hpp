@@ -19,8 +19,8 @@
 //   --state-period <s>                  predictor: /cargo/<k>/state period (0: every IMU sample)
 //   --idle-timeout <s>                  predictor: exit 2 after this long without input
 //   --node-name <name>                  ROS node / DDS participant name
-//   --wait-for-subscribers <n>          simulator: wait for n subscribers of /hull/imu (and one
-//                                       per pressure topic) before the first sample
+//   --wait-for-subscribers <n>          simulator: wait for n subscribers of /hull/imu and of
+//                                       each pressure topic before the first sample
 #pragma once
 
 #include <atomic>

@@ -243,7 +243,9 @@ int SimulatorApp::run(const std::atomic<bool>* stop) {
     const auto timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
         std::chrono::duration<double>(config_.wait_timeout_s));
     bool all = !imu_ || transport_.waitForSubscribers(imu_topic_.name, static_cast<std::size_t>(config_.wait_for_subscribers), timeout);
-    for (const PressureChannel& c : pressure_) all = all && transport_.waitForSubscribers(c.topic.name, 1, timeout);
+    for (const PressureChannel& c : pressure_) {
+      all = all && transport_.waitForSubscribers(c.topic.name, static_cast<std::size_t>(config_.wait_for_subscribers), timeout);
+    }
     if (!all) return 3;
   }
   const auto start = Clock::now();

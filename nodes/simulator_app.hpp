@@ -49,9 +49,9 @@ struct SimulatorConfig {
   /// QoS of the sensor topics: kSensorData (default) or kReliable (tests, recording: no loss).
   transport::Qos sensor_qos = transport::Qos::kSensorData;
   std::string node_name = "holdwatch_simulator";
-  /// run(): before the first sample, wait until /hull/imu has this many matched subscribers and
-  /// each pressure topic at least one (ROS and DDS drop what a fresh publisher sends before a
-  /// subscriber has connected); 0 = do not wait.
+  /// run(): before the first sample, wait until /hull/imu and every pressure topic have this
+  /// many matched subscribers (ROS and DDS drop what a fresh publisher sends before a subscriber
+  /// has connected); 0 = do not wait.
   int wait_for_subscribers = 0;
   double wait_timeout_s = 20;
 };

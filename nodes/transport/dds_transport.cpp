@@ -23,6 +23,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "nodes/transport/dds_converters.hpp"
@@ -79,9 +80,20 @@ fdds::DomainParticipantQos loopbackParticipantQos(const DdsOptions& o) {
   return pqos;
 }
 
-fdds::DataWriterQos writerQos(Qos qos) {
+// Reliable sensor topics (--reliable-sensors: tests, recording) are TRANSIENT_LOCAL: discovery
+// is not symmetric (a writer can match a reader before the reader matches the writer, and a
+// volatile reader then ignores what was written in between), so a reader matched a moment
+// after the first samples would miss them. The writer keeps its KEEP_ALL history (acknowledged
+// samples are removed when it is full) for such a late reader. Sensor samples are small; the
+// large outputs (forecasts) stay VOLATILE so that no writer holds 10000 of them.
+template <class M>
+constexpr bool durableSensor(Qos qos) {
+  return qos == Qos::kReliable && (std::is_same_v<M, msg::Imu> || std::is_same_v<M, msg::FluidPressure>);
+}
+
+fdds::DataWriterQos writerQos(Qos qos, bool durable) {
   fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
-  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  q.durability().kind = durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   if (qos == Qos::kReliable) {
     q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
     q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 100000000u);
@@ -90,6 +102,9 @@ fdds::DataWriterQos writerQos(Qos qos) {
     q.resource_limits().max_instances = 1;
     q.resource_limits().max_samples_per_instance = kReliableDepth;
     q.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+    // Heartbeats every 100 ms (default 3 s): a lost sample is repaired within a fraction of a
+    // second, not seconds later.
+    q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000u);
   } else {
     q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
     q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
@@ -98,9 +113,9 @@ fdds::DataWriterQos writerQos(Qos qos) {
   return q;
 }
 
-fdds::DataReaderQos readerQos(Qos qos) {
+fdds::DataReaderQos readerQos(Qos qos, bool durable) {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
-  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  q.durability().kind = durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   if (qos == Qos::kReliable) {
     q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
     q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
@@ -122,6 +137,7 @@ struct DdsTransport::Impl {
   fdds::Subscriber* subscriber = nullptr;
   std::map<std::string, fdds::Topic*> topics;
   std::map<std::string, fdds::DataWriter*> writers;
+  std::multimap<std::string, fdds::DataReader*> readers;
   std::vector<std::unique_ptr<fdds::DataReaderListener>> listeners;
 
   std::mutex mutex;  // guards queue
@@ -183,6 +199,14 @@ struct DdsTransport::Impl {
 
   ~Impl() {
     if (!participant) return;
+    // What was written still reaches the matched readers: a repair after a lost send would
+    // otherwise die with the writer (at exit, the last states and diagnostics).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    for (auto& [name, w] : writers) {
+      const auto left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+      if (left <= 0) break;
+      w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(left));
+    }
     participant->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
   }
@@ -215,7 +239,7 @@ void DdsTransport::advertiseT(const std::string& topic, Qos qos) {
   using Wire = decltype(DdsConverter::toMessage(std::declval<const M&>()));
   if (impl_->writers.count(topic)) return;
   fdds::Topic* t = impl_->topicFor<Wire>(topic);
-  fdds::DataWriter* w = impl_->publisher->create_datawriter(t, writerQos(qos));
+  fdds::DataWriter* w = impl_->publisher->create_datawriter(t, writerQos(qos, durableSensor<M>(qos)));
   if (!w) throw std::runtime_error("DDS: cannot create a writer for '" + topic + "'");
   impl_->writers.emplace(topic, w);
 }
@@ -241,8 +265,9 @@ void DdsTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb)
   using Wire = decltype(DdsConverter::toMessage(std::declval<const M&>()));
   fdds::Topic* t = impl_->topicFor<Wire>(topic);
   auto listener = std::make_unique<Impl::ReaderListener<M, Wire>>(impl_.get(), std::move(cb));
-  fdds::DataReader* r = impl_->subscriber->create_datareader(t, readerQos(qos), listener.get());
+  fdds::DataReader* r = impl_->subscriber->create_datareader(t, readerQos(qos, durableSensor<M>(qos)), listener.get());
   if (!r) throw std::runtime_error("DDS: cannot create a reader for '" + topic + "'");
+  impl_->readers.emplace(topic, r);
   impl_->listeners.push_back(std::move(listener));
 }
 
@@ -282,6 +307,26 @@ bool DdsTransport::waitForSubscribers(const std::string& topic, std::size_t coun
     if (status.current_count >= 0 && static_cast<std::size_t>(status.current_count) >= count) {
       return true;
     }
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+bool DdsTransport::waitForPublishers(const std::string& topic, std::size_t count,
+                                     std::chrono::nanoseconds timeout) {
+  const auto range = impl_->readers.equal_range(topic);
+  if (range.first == range.second) {
+    throw std::logic_error("waitForPublishers: subscribe to '" + topic + "' first");
+  }
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (true) {
+    bool all = true;
+    for (auto it = range.first; it != range.second; ++it) {
+      fdds::SubscriptionMatchedStatus status;
+      it->second->get_subscription_matched_status(status);
+      all = all && status.current_count >= 0 && static_cast<std::size_t>(status.current_count) >= count;
+    }
+    if (all) return true;
     if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

@@ -4,8 +4,12 @@
 // as an XML profile, launch_configs/dds/holdwatch_loopback.xml (DdsOptions::profile_file).
 //
 // QoS per topic (Qos in transport.hpp), set in code for writers and readers:
-//  kReliable:   RELIABLE, KEEP_ALL bounded at 10000 samples, VOLATILE, asynchronous publish
-//               (large forecasts fragment); write() blocks at most 100 ms when full.
+//  kReliable:   RELIABLE, KEEP_ALL bounded at 10000 samples, asynchronous publish (large
+//               forecasts fragment); write() blocks at most 100 ms when full. VOLATILE, except
+//               the sensor types (Imu, FluidPressure) under kReliable: TRANSIENT_LOCAL, so a
+//               reader matched after the first samples still gets them (both ends must agree).
+//               Heartbeat period 100 ms; the destructor waits up to 2 s for every writer's
+//               samples to be acknowledged.
 //  kSensorData: BEST_EFFORT, KEEP_LAST 10, VOLATILE.
 // Samples are taken and converted in Fast DDS's listener thread and queued; callbacks run only
 // inside spinOnce()/spinFor() on the caller's thread, in arrival order.
@@ -28,6 +32,8 @@ class DdsTransport final : public Transport {
   std::size_t spinFor(std::chrono::nanoseconds timeout) override;
   bool waitForSubscribers(const std::string& topic, std::size_t count,
                           std::chrono::nanoseconds timeout) override;
+  bool waitForPublishers(const std::string& topic, std::size_t count,
+                         std::chrono::nanoseconds timeout) override;
   TransportStats stats() const override;
 
  private:

@@ -51,6 +51,7 @@ struct RosTransport::Impl {
   std::unique_ptr<ros::NodeHandle> nh;
   std::map<std::string, ros::Publisher> publishers;
   std::vector<ros::Subscriber> subscribers;
+  std::multimap<std::string, std::size_t> subscriber_of;  // topic -> index in subscribers
   std::atomic<std::uint64_t> published{0}, delivered{0}, rejected{0};
 
   ~Impl() {
@@ -117,6 +118,7 @@ void RosTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb)
   ops.template init<Wire>(topic, queueSize(qos), f);
   ops.callback_queue = &impl_->queue;
   ops.transport_hints = ros::TransportHints().tcpNoDelay();
+  impl_->subscriber_of.emplace(topic, impl_->subscribers.size());
   impl_->subscribers.push_back(impl_->nh->subscribe(ops));
 }
 
@@ -150,6 +152,24 @@ bool RosTransport::waitForSubscribers(const std::string& topic, std::size_t coun
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return true;
+}
+
+bool RosTransport::waitForPublishers(const std::string& topic, std::size_t count,
+                                     std::chrono::nanoseconds timeout) {
+  const auto range = impl_->subscriber_of.equal_range(topic);
+  if (range.first == range.second) {
+    throw std::logic_error("waitForPublishers: subscribe to '" + topic + "' first");
+  }
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (true) {
+    bool all = true;
+    for (auto it = range.first; it != range.second; ++it) {
+      all = all && impl_->subscribers[it->second].getNumPublishers() >= count;
+    }
+    if (all) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 TransportStats RosTransport::stats() const {

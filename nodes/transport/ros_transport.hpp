@@ -22,6 +22,8 @@ class RosTransport final : public Transport {
   std::size_t spinFor(std::chrono::nanoseconds timeout) override;
   bool waitForSubscribers(const std::string& topic, std::size_t count,
                           std::chrono::nanoseconds timeout) override;
+  bool waitForPublishers(const std::string& topic, std::size_t count,
+                         std::chrono::nanoseconds timeout) override;
   TransportStats stats() const override;
 
  private:

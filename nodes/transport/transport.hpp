@@ -155,6 +155,13 @@ class Transport {
   // timeout. LCM cannot tell and returns true at once; in-process counts local subscriptions.
   virtual bool waitForSubscribers(const std::string& topic, std::size_t count,
                                   std::chrono::nanoseconds timeout) = 0;
+  // Waits until a subscribed topic has at least `count` matched publishers (the reader side of
+  // the match, which DDS and ROS establish separately from the writer side); false on timeout.
+  // In-process (a subscription receives at once) and LCM (cannot tell) return true at once.
+  virtual bool waitForPublishers(const std::string& topic, std::size_t count, std::chrono::nanoseconds timeout) {
+    (void)topic, (void)count, (void)timeout;
+    return true;
+  }
   virtual TransportStats stats() const = 0;
   // Thread-safe. Backends without a server (in-process) always report connected, no events.
   virtual TransportHealth health() const { return {}; }

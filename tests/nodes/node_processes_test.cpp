@@ -8,7 +8,8 @@
 //    30 s. Checks: every topic arrives with sane content; not one IMU sample lost at 100 Hz (the
 //    observer and the predictor each got every sequence number the simulator sent); both nodes
 //    exit 0; and the predictor's states, warnings and forecasts equal, field by field with
-//    tolerance 0 (bit-identical doubles), those of the in-process voyage of the same scene.
+//    tolerance 0 (bit-identical doubles), those of the in-process voyage of the same scene, over
+//    each transport.
 //  * PredictorFollowsClock (ROS): simulator paced at 10x real time publishing /clock, the
 //    predictor live with --use-sim-time: its outputs are stamped in sim time and it stops at 20 s
 //    of sim time.
@@ -156,6 +157,12 @@ TEST(NodeProcesses, VoyageOverTransport) {
     }
     ASSERT_FALSE(seen.predictor_diagnostics.empty()) << predictor.logTail();
   }
+  // Every output of the predictor reaches the observer from the first one on (DDS and ROS match
+  // each direction separately; LCM cannot tell and waited above).
+  for (const std::string& t : {std::string("/cargo/1/state"), std::string("/cargo/forecast"),
+                               std::string("/stability/warning"), std::string("/diagnostics")}) {
+    ASSERT_TRUE(mw.observer->waitForPublishers(t, 1, std::chrono::seconds(30))) << t << predictor.logTail();
+  }
   // 5x real time: the predictor's reorder window (1 s of data) is then 200 ms of wall time, room
   // enough for one topic's connection to lag another's on a loaded machine (an input behind the
   // window would be dropped as late and the outputs would no longer match the in-process run).
@@ -200,7 +207,9 @@ TEST(NodeProcesses, VoyageOverTransport) {
   EXPECT_EQ(value_of(last, "imu_accepted"), "3001") << predictor.logTail();
   EXPECT_EQ(value_of(last, "late_dropped"), "0");
   EXPECT_EQ(value_of(last, "lost_sensors"), "1/1");
-  ASSERT_GE(seen.states.size(), 30u);
+  std::string state_stamps;
+  for (const msg::CargoState& s : seen.states) state_stamps += " " + std::to_string(s.header.stamp_ns / 1000000);
+  ASSERT_GE(seen.states.size(), 30u) << "state stamps [ms]:" << state_stamps << "\n" << predictor.logTail();
   for (std::size_t i = 0; i < seen.states.size(); ++i) {
     const msg::CargoState& s = seen.states[i];
     EXPECT_EQ(s.hold_index, 1);
@@ -220,11 +229,12 @@ TEST(NodeProcesses, VoyageOverTransport) {
   }
   EXPECT_TRUE(lost_caution);
 
-  // The same predictor output as the in-process voyage of the same scene and seeds, over ROS 1
-  // (the comparison the issue asks for). Over Fast DDS (volatile durability) and LCM a topic
-  // matched a moment after the simulator starts can miss its first samples, so those runs are
-  // checked for complete, sane topics above rather than for bit equality.
-  if (std::string(HOLDWATCH_TEST_TRANSPORT) != "ros") return;
+  // The same predictor output as the in-process voyage of the same scene and seeds, over every
+  // transport, with tolerance 0. What makes it hold: the predictor's deterministic mode (inputs
+  // used in stamp order), lossless sensor topics, and no sample published before every reader
+  // can get it (the simulator waits for 2 matched subscribers on each sensor topic; Fast DDS
+  // keeps reliable sensor samples TRANSIENT_LOCAL for a reader matched late; over LCM the hub
+  // registered the predictor's subscriptions before it relayed its start-up status).
   const holdwatch::scene::Scene scene = holdwatch::scene::load_scene(kScene);
   hn::VoyageConfig vc;
   vc.duration_s = 32;

@@ -147,6 +147,9 @@ void PredictorApp::set_origin(msg::TimeNs stamp_ns) {
   have_origin_ = true;
   // Unix-time stamps (after 1971): keep the whole second of the first one as the origin.
   origin_ns_ = stamp_ns > 365LL * 86400LL * kSecondNs ? (stamp_ns / kSecondNs) * kSecondNs : 0;
+  // The receive clock (live mode) is counted from the origin from now on: a diagnostics time
+  // scheduled on the old scale (Unix seconds) would never come.
+  next_diagnostics_ = -1e300;
 }
 
 double PredictorApp::now() const {
@@ -500,6 +503,7 @@ void PredictorApp::publish_diagnostics(double t_now) {
   kv("forecast_degraded", degraded_.empty() ? "no" : degraded_);
   kv("acks", std::to_string(stats_.acks));
   kv("acks_refused", std::to_string(stats_.acks_refused));
+  tr::reportHealth(transport_, s);
   a.status.push_back(std::move(s));
   transport_.publish(tr::topics::diagnostics(), a);
   ++stats_.diagnostics_published;

@@ -151,6 +151,7 @@ void SimulatorApp::publish_diagnostics() {
   kv("pressure_published", std::to_string(stats_.pressure_published));
   kv("pressure_dropped", std::to_string(stats_.pressure_dropped));
   kv("roll_rad", fmt(sim_->roll_state().roll));
+  transport::reportHealth(transport_, s);
   a.status.push_back(std::move(s));
   transport_.publish(transport::topics::diagnostics(), a);
   ++stats_.diagnostics_published;

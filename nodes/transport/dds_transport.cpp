@@ -11,6 +11,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -76,6 +77,11 @@ fdds::DomainParticipantQos loopbackParticipantQos(const DdsOptions& o) {
   pqos.transport().user_transports.push_back(udp);
   pqos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(loopbackUdp());
   pqos.wire_protocol().builtin.initialPeersList.push_back(loopbackUdp());
+  // A peer that dies without saying goodbye (killed) is dropped after 3 s, not the default 20 s,
+  // so that its topics are reported lost promptly (announcements every 1 s keep live peers).
+  pqos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(3, 0);
+  pqos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+      eprosima::fastrtps::Duration_t(1, 0);
   if (!o.shared_memory) pqos.wire_protocol().default_unicast_locator_list.push_back(loopbackUdp());
   return pqos;
 }
@@ -144,6 +150,34 @@ struct DdsTransport::Impl {
   std::condition_variable arrived;
   std::deque<std::function<void()>> queue;
   std::atomic<std::uint64_t> published{0}, delivered{0}, rejected{0};
+  mutable std::mutex health_mutex;
+  TransportHealth health;
+
+  // A peer's endpoint on `topic` left (its participant's lease ran out: killed, or closed) or
+  // came (again). Fast DDS listener threads call this.
+  void matched(const std::string& topic, const char* peer, int change, int count) {
+    std::lock_guard<std::mutex> lock(health_mutex);
+    if (change < 0) {
+      ++health.outages;
+      health.event = std::string("lost a ") + peer + " of " + topic + " (" + std::to_string(count) + " left)";
+    } else if (change > 0 && health.outages > health.recoveries) {
+      ++health.recoveries;
+      health.event = std::string("a ") + peer + " of " + topic + " matched again (" + std::to_string(count) + " now)";
+    }
+  }
+
+  class WriterListener final : public fdds::DataWriterListener {
+   public:
+    WriterListener(Impl* impl, std::string topic) : impl_(impl), topic_(std::move(topic)) {}
+    void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+      impl_->matched(topic_, "subscriber", s.current_count_change, s.current_count);
+    }
+
+   private:
+    Impl* impl_;
+    std::string topic_;
+  };
+  std::vector<std::unique_ptr<fdds::DataWriterListener>> writer_listeners;
 
   void enqueue(std::function<void()> f) {
     {
@@ -172,8 +206,12 @@ struct DdsTransport::Impl {
   template <class M, class W>
   class ReaderListener final : public fdds::DataReaderListener {
    public:
-    ReaderListener(Impl* impl, Callback<M> cb)
-        : impl_(impl), cb_(std::make_shared<Callback<M>>(std::move(cb))) {}
+    ReaderListener(Impl* impl, std::string topic, Callback<M> cb)
+        : impl_(impl), topic_(std::move(topic)), cb_(std::make_shared<Callback<M>>(std::move(cb))) {}
+
+    void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
+      impl_->matched(topic_, "publisher", s.current_count_change, s.current_count);
+    }
 
     void on_data_available(fdds::DataReader* reader) override {
       W sample;
@@ -194,6 +232,7 @@ struct DdsTransport::Impl {
 
    private:
     Impl* impl_;
+    std::string topic_;
     std::shared_ptr<Callback<M>> cb_;
   };
 
@@ -239,7 +278,10 @@ void DdsTransport::advertiseT(const std::string& topic, Qos qos) {
   using Wire = decltype(DdsConverter::toMessage(std::declval<const M&>()));
   if (impl_->writers.count(topic)) return;
   fdds::Topic* t = impl_->topicFor<Wire>(topic);
-  fdds::DataWriter* w = impl_->publisher->create_datawriter(t, writerQos(qos, durableSensor<M>(qos)));
+  auto listener = std::make_unique<Impl::WriterListener>(impl_.get(), topic);
+  fdds::DataWriter* w =
+      impl_->publisher->create_datawriter(t, writerQos(qos, durableSensor<M>(qos)), listener.get());
+  impl_->writer_listeners.push_back(std::move(listener));
   if (!w) throw std::runtime_error("DDS: cannot create a writer for '" + topic + "'");
   impl_->writers.emplace(topic, w);
 }
@@ -264,7 +306,7 @@ template <class M>
 void DdsTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb) {
   using Wire = decltype(DdsConverter::toMessage(std::declval<const M&>()));
   fdds::Topic* t = impl_->topicFor<Wire>(topic);
-  auto listener = std::make_unique<Impl::ReaderListener<M, Wire>>(impl_.get(), std::move(cb));
+  auto listener = std::make_unique<Impl::ReaderListener<M, Wire>>(impl_.get(), topic, std::move(cb));
   fdds::DataReader* r = impl_->subscriber->create_datareader(t, readerQos(qos, durableSensor<M>(qos)), listener.get());
   if (!r) throw std::runtime_error("DDS: cannot create a reader for '" + topic + "'");
   impl_->readers.emplace(topic, r);
@@ -330,6 +372,11 @@ bool DdsTransport::waitForPublishers(const std::string& topic, std::size_t count
     if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+TransportHealth DdsTransport::health() const {
+  std::lock_guard<std::mutex> lock(impl_->health_mutex);
+  return impl_->health;
 }
 
 TransportStats DdsTransport::stats() const {

@@ -11,6 +11,9 @@
 //               Heartbeat period 100 ms; the destructor waits up to 2 s for every writer's
 //               samples to be acknowledged.
 //  kSensorData: BEST_EFFORT, KEEP_LAST 10, VOLATILE.
+// Peers: participant lease 3 s (announced every 1 s), so a killed peer is dropped within
+// seconds; every lost and regained match is counted in health() (a DDS peer is no server:
+// connected stays true).
 // Samples are taken and converted in Fast DDS's listener thread and queued; callbacks run only
 // inside spinOnce()/spinFor() on the caller's thread, in arrival order.
 #pragma once
@@ -35,6 +38,7 @@ class DdsTransport final : public Transport {
   bool waitForPublishers(const std::string& topic, std::size_t count,
                          std::chrono::nanoseconds timeout) override;
   TransportStats stats() const override;
+  TransportHealth health() const override;
 
  private:
   HOLDWATCH_TRANSPORT_DECLARE_OVERRIDES()

@@ -1,9 +1,14 @@
 #include "nodes/transport/ros_transport.hpp"
 
 #include <ros/callback_queue.h>
+#include <ros/network.h>
 #include <ros/ros.h>
+#include <ros/xmlrpc_manager.h>
+#include <xmlrpcpp/XmlRpcClient.h>
 
 #include <atomic>
+#include <condition_variable>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <mutex>
@@ -46,6 +51,15 @@ void initRosOnce(const RosOptions& options) {
 }
 }  // namespace
 
+// The master is watched from a thread (ros::master::check() once a second). roscpp keeps the
+// TCPROS links it has when the master goes, but registers with a master only once: a restarted
+// master knows nothing of this node, so nodes started afterwards would never connect to it.
+// When the master answers again, every publisher and subscriber of this transport is registered
+// again (registerPublisher / registerSubscriber, the master API calls roscpp makes itself), and
+// the publishers the master lists for a subscribed topic are handed to this node's own
+// publisherUpdate (as the master would) so that it connects to them. Only a non-empty list is
+// handed on: roscpp drops links to publishers missing from the list, and those that have not
+// registered again yet would otherwise be cut until they do.
 struct RosTransport::Impl {
   ros::CallbackQueue queue;  // declared first: outlives the subscribers that use it
   std::unique_ptr<ros::NodeHandle> nh;
@@ -54,7 +68,99 @@ struct RosTransport::Impl {
   std::multimap<std::string, std::size_t> subscriber_of;  // topic -> index in subscribers
   std::atomic<std::uint64_t> published{0}, delivered{0}, rejected{0};
 
+  struct Registration {
+    bool publisher;
+    std::string topic, datatype;
+  };
+  std::mutex mutex;  // guards registrations, health, stop
+  std::vector<Registration> registrations;
+  TransportHealth health;
+  bool stop = false;
+  std::condition_variable wake;
+  std::thread monitor;
+
+  void registered(bool publisher, const std::string& topic, const std::string& datatype) {
+    std::lock_guard<std::mutex> lock(mutex);
+    registrations.push_back({publisher, ros::names::resolve(topic), datatype});
+  }
+
+  void setHealth(bool connected, const std::string& event, bool outage, bool recovery) {
+    std::lock_guard<std::mutex> lock(mutex);
+    health.connected = connected;
+    health.event = event;
+    health.outages += outage ? 1 : 0;
+    health.recoveries += recovery ? 1 : 0;
+  }
+
+  // Registers everything again with the master; returns how many registrations it took.
+  int registerAgain() {
+    std::vector<Registration> regs;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      regs = registrations;
+    }
+    const std::string api = ros::XMLRPCManager::instance()->getServerURI();
+    int done = 0;
+    for (const Registration& r : regs) {
+      XmlRpc::XmlRpcValue args, result, payload;
+      args[0] = ros::this_node::getName();
+      args[1] = r.topic;
+      args[2] = r.datatype;
+      args[3] = api;
+      if (!ros::master::execute(r.publisher ? "registerPublisher" : "registerSubscriber", args, result,
+                                payload, false)) {
+        continue;
+      }
+      ++done;
+      if (r.publisher || payload.getType() != XmlRpc::XmlRpcValue::TypeArray || payload.size() == 0) continue;
+      std::string host;
+      std::uint32_t port = 0;
+      if (!ros::network::splitURI(api, host, port)) continue;
+      XmlRpc::XmlRpcClient self(host.c_str(), static_cast<int>(port), "/");
+      XmlRpc::XmlRpcValue update, ignored;
+      update[0] = std::string("/master");
+      update[1] = r.topic;
+      update[2] = payload;
+      self.execute("publisherUpdate", update, ignored);
+    }
+    return done;
+  }
+
+  void watch() {
+    bool up = true;
+    auto lost_at = std::chrono::steady_clock::now();
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!stop) {
+      wake.wait_for(lock, std::chrono::seconds(1));
+      if (stop) break;
+      lock.unlock();
+      const bool now_up = ros::master::check();
+      if (up && !now_up) {
+        lost_at = std::chrono::steady_clock::now();
+        setHealth(false, "lost the ROS master at " + ros::master::getURI() +
+                             "; links to connected nodes go on, new nodes cannot find this one", true, false);
+        std::fprintf(stderr, "holdwatch ros: lost the master at %s\n", ros::master::getURI().c_str());
+      } else if (!up && now_up) {
+        const int n = registerAgain();
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "the ROS master at %s is back after %.1f s: %d topics registered again",
+                      ros::master::getURI().c_str(),
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - lost_at).count(), n);
+        setHealth(true, buf, false, true);
+        std::fprintf(stderr, "holdwatch ros: %s\n", buf);
+      }
+      up = now_up;
+      lock.lock();
+    }
+  }
+
   ~Impl() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      stop = true;
+    }
+    wake.notify_all();
+    if (monitor.joinable()) monitor.join();
     for (auto& s : subscribers) s.shutdown();
     for (auto& [name, p] : publishers) p.shutdown();
     queue.disable();
@@ -74,6 +180,7 @@ RosTransport::RosTransport(const RosOptions& options) : impl_(std::make_unique<I
   }
   impl_->nh = std::make_unique<ros::NodeHandle>();
   impl_->nh->setCallbackQueue(&impl_->queue);
+  impl_->monitor = std::thread([impl = impl_.get()] { impl->watch(); });
 }
 
 RosTransport::~RosTransport() = default;
@@ -83,6 +190,7 @@ void RosTransport::advertiseT(const std::string& topic, Qos qos) {
   using Wire = decltype(RosConverter::toMessage(std::declval<const M&>()));
   if (impl_->publishers.count(topic)) return;
   impl_->publishers.emplace(topic, impl_->nh->advertise<Wire>(topic, queueSize(qos)));
+  impl_->registered(true, topic, ros::message_traits::DataType<Wire>::value());
 }
 
 template <class M>
@@ -120,6 +228,7 @@ void RosTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb)
   ops.transport_hints = ros::TransportHints().tcpNoDelay();
   impl_->subscriber_of.emplace(topic, impl_->subscribers.size());
   impl_->subscribers.push_back(impl_->nh->subscribe(ops));
+  impl_->registered(false, topic, ros::message_traits::DataType<Wire>::value());
 }
 
 #define HOLDWATCH_ROS_DEFINE(T) HOLDWATCH_TRANSPORT_DEFINE_OVERRIDE_FOR(RosTransport, T)
@@ -170,6 +279,11 @@ bool RosTransport::waitForPublishers(const std::string& topic, std::size_t count
     if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+TransportHealth RosTransport::health() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->health;
 }
 
 TransportStats RosTransport::stats() const {

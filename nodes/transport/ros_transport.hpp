@@ -2,6 +2,8 @@
 // RosTransport calls ros::init (no SIGINT handler: the node main owns signals); later ones in
 // the same process share that node and must use the same master. Each RosTransport has its
 // own callback queue, served only by its spinOnce()/spinFor(). QoS: see Qos in transport.hpp.
+// A thread checks the master once a second; after a master restart every topic of this
+// transport is registered again (health() reports the outage and the re-registration).
 #pragma once
 
 #include <memory>
@@ -25,6 +27,7 @@ class RosTransport final : public Transport {
   bool waitForPublishers(const std::string& topic, std::size_t count,
                          std::chrono::nanoseconds timeout) override;
   TransportStats stats() const override;
+  TransportHealth health() const override;
 
  private:
   HOLDWATCH_TRANSPORT_DECLARE_OVERRIDES()

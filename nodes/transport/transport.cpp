@@ -73,6 +73,20 @@ void validateTopicName(const std::string& name) {
   if (segment_start) fail("must not end with '/'");
 }
 
+void reportHealth(const Transport& t, msg::DiagnosticStatus& status) {
+  const TransportHealth h = t.health();
+  status.values.push_back({"transport", t.name()});
+  status.values.push_back({"transport_connected", h.connected ? "true" : "false"});
+  status.values.push_back({"transport_outages", std::to_string(h.outages)});
+  status.values.push_back({"transport_recoveries", std::to_string(h.recoveries)});
+  status.values.push_back({"transport_dropped_offline", std::to_string(h.dropped_offline)});
+  status.values.push_back({"transport_event", h.event.empty() ? "none" : h.event});
+  if (!h.connected && status.level == msg::DiagnosticLevel::kOk) {
+    status.level = msg::DiagnosticLevel::kWarn;
+    status.message = h.event;
+  }
+}
+
 void Transport::registerTopicType(const std::string& name, std::type_index type, Qos qos) {
   auto it = topics_.find(name);
   if (it == topics_.end()) {

@@ -190,6 +190,11 @@ class Transport {
   std::map<std::string, TopicInfo> topics_;
 };
 
+// Adds the health of `t` to a node's status: keys transport, transport_connected,
+// transport_outages, transport_recoveries, transport_dropped_offline, transport_event; while
+// not connected the status is raised to WARN with the event as its message.
+void reportHealth(const Transport& t, msg::DiagnosticStatus& status);
+
 // Declares (in a backend's class body) the overrides that forward to the backend's member
 // templates advertiseT<M>(topic, qos), publishT<M>(topic, qos, m), subscribeT<M>(topic, qos, cb).
 #define HOLDWATCH_TRANSPORT_DECLARE_OVERRIDE(T)                                    \

@@ -77,6 +77,13 @@ foreach(backend ros lcm dds)
       HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
       HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
     add_dependencies(test_nodes_processes_${backend} holdwatch_simulator_node holdwatch_predictor_node)
+    # The middleware going away and coming back during a run (tests/nodes/transport_faults_test.cpp).
+    holdwatch_nodes_test(test_nodes_faults_${backend} SERIAL SOURCES transport_faults_test.cpp LIBS holdwatch_nodes)
+    target_compile_definitions(test_nodes_faults_${backend} PRIVATE
+      HOLDWATCH_TEST_TRANSPORT="${backend}"
+      HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
+      HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
+    add_dependencies(test_nodes_faults_${backend} holdwatch_simulator_node holdwatch_predictor_node)
   endif()
 endforeach()
 

@@ -11,6 +11,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -23,6 +24,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "nodes/transport/dds_converters.hpp"
@@ -75,13 +77,29 @@ fdds::DomainParticipantQos loopbackParticipantQos(const DdsOptions& o) {
   pqos.transport().user_transports.push_back(udp);
   pqos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(loopbackUdp());
   pqos.wire_protocol().builtin.initialPeersList.push_back(loopbackUdp());
+  // A peer that dies without saying goodbye (killed) is dropped after 3 s, not the default 20 s,
+  // so that its topics are reported lost promptly (announcements every 1 s keep live peers).
+  pqos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(3, 0);
+  pqos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+      eprosima::fastrtps::Duration_t(1, 0);
   if (!o.shared_memory) pqos.wire_protocol().default_unicast_locator_list.push_back(loopbackUdp());
   return pqos;
 }
 
-fdds::DataWriterQos writerQos(Qos qos) {
+// Reliable sensor topics (--reliable-sensors: tests, recording) are TRANSIENT_LOCAL: discovery
+// is not symmetric (a writer can match a reader before the reader matches the writer, and a
+// volatile reader then ignores what was written in between), so a reader matched a moment
+// after the first samples would miss them. The writer keeps its KEEP_ALL history (acknowledged
+// samples are removed when it is full) for such a late reader. Sensor samples are small; the
+// large outputs (forecasts) stay VOLATILE so that no writer holds 10000 of them.
+template <class M>
+constexpr bool durableSensor(Qos qos) {
+  return qos == Qos::kReliable && (std::is_same_v<M, msg::Imu> || std::is_same_v<M, msg::FluidPressure>);
+}
+
+fdds::DataWriterQos writerQos(Qos qos, bool durable) {
   fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
-  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  q.durability().kind = durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   if (qos == Qos::kReliable) {
     q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
     q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 100000000u);
@@ -90,6 +108,9 @@ fdds::DataWriterQos writerQos(Qos qos) {
     q.resource_limits().max_instances = 1;
     q.resource_limits().max_samples_per_instance = kReliableDepth;
     q.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+    // Heartbeats every 100 ms (default 3 s): a lost sample is repaired within a fraction of a
+    // second, not seconds later.
+    q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000u);
   } else {
     q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
     q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
@@ -98,9 +119,9 @@ fdds::DataWriterQos writerQos(Qos qos) {
   return q;
 }
 
-fdds::DataReaderQos readerQos(Qos qos) {
+fdds::DataReaderQos readerQos(Qos qos, bool durable) {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
-  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  q.durability().kind = durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   if (qos == Qos::kReliable) {
     q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
     q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
@@ -122,12 +143,41 @@ struct DdsTransport::Impl {
   fdds::Subscriber* subscriber = nullptr;
   std::map<std::string, fdds::Topic*> topics;
   std::map<std::string, fdds::DataWriter*> writers;
+  std::multimap<std::string, fdds::DataReader*> readers;
   std::vector<std::unique_ptr<fdds::DataReaderListener>> listeners;
 
   std::mutex mutex;  // guards queue
   std::condition_variable arrived;
   std::deque<std::function<void()>> queue;
   std::atomic<std::uint64_t> published{0}, delivered{0}, rejected{0};
+  mutable std::mutex health_mutex;
+  TransportHealth health;
+
+  // A peer's endpoint on `topic` left (its participant's lease ran out: killed, or closed) or
+  // came (again). Fast DDS listener threads call this.
+  void matched(const std::string& topic, const char* peer, int change, int count) {
+    std::lock_guard<std::mutex> lock(health_mutex);
+    if (change < 0) {
+      ++health.outages;
+      health.event = std::string("lost a ") + peer + " of " + topic + " (" + std::to_string(count) + " left)";
+    } else if (change > 0 && health.outages > health.recoveries) {
+      ++health.recoveries;
+      health.event = std::string("a ") + peer + " of " + topic + " matched again (" + std::to_string(count) + " now)";
+    }
+  }
+
+  class WriterListener final : public fdds::DataWriterListener {
+   public:
+    WriterListener(Impl* impl, std::string topic) : impl_(impl), topic_(std::move(topic)) {}
+    void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+      impl_->matched(topic_, "subscriber", s.current_count_change, s.current_count);
+    }
+
+   private:
+    Impl* impl_;
+    std::string topic_;
+  };
+  std::vector<std::unique_ptr<fdds::DataWriterListener>> writer_listeners;
 
   void enqueue(std::function<void()> f) {
     {
@@ -156,8 +206,12 @@ struct DdsTransport::Impl {
   template <class M, class W>
   class ReaderListener final : public fdds::DataReaderListener {
    public:
-    ReaderListener(Impl* impl, Callback<M> cb)
-        : impl_(impl), cb_(std::make_shared<Callback<M>>(std::move(cb))) {}
+    ReaderListener(Impl* impl, std::string topic, Callback<M> cb)
+        : impl_(impl), topic_(std::move(topic)), cb_(std::make_shared<Callback<M>>(std::move(cb))) {}
+
+    void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
+      impl_->matched(topic_, "publisher", s.current_count_change, s.current_count);
+    }
 
     void on_data_available(fdds::DataReader* reader) override {
       W sample;
@@ -178,11 +232,20 @@ struct DdsTransport::Impl {
 
    private:
     Impl* impl_;
+    std::string topic_;
     std::shared_ptr<Callback<M>> cb_;
   };
 
   ~Impl() {
     if (!participant) return;
+    // What was written still reaches the matched readers: a repair after a lost send would
+    // otherwise die with the writer (at exit, the last states and diagnostics).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    for (auto& [name, w] : writers) {
+      const auto left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+      if (left <= 0) break;
+      w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(left));
+    }
     participant->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
   }
@@ -215,7 +278,10 @@ void DdsTransport::advertiseT(const std::string& topic, Qos qos) {
   using Wire = decltype(DdsConverter::toMessage(std::declval<const M&>()));
   if (impl_->writers.count(topic)) return;
   fdds::Topic* t = impl_->topicFor<Wire>(topic);
-  fdds::DataWriter* w = impl_->publisher->create_datawriter(t, writerQos(qos));
+  auto listener = std::make_unique<Impl::WriterListener>(impl_.get(), topic);
+  fdds::DataWriter* w =
+      impl_->publisher->create_datawriter(t, writerQos(qos, durableSensor<M>(qos)), listener.get());
+  impl_->writer_listeners.push_back(std::move(listener));
   if (!w) throw std::runtime_error("DDS: cannot create a writer for '" + topic + "'");
   impl_->writers.emplace(topic, w);
 }
@@ -240,9 +306,10 @@ template <class M>
 void DdsTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb) {
   using Wire = decltype(DdsConverter::toMessage(std::declval<const M&>()));
   fdds::Topic* t = impl_->topicFor<Wire>(topic);
-  auto listener = std::make_unique<Impl::ReaderListener<M, Wire>>(impl_.get(), std::move(cb));
-  fdds::DataReader* r = impl_->subscriber->create_datareader(t, readerQos(qos), listener.get());
+  auto listener = std::make_unique<Impl::ReaderListener<M, Wire>>(impl_.get(), topic, std::move(cb));
+  fdds::DataReader* r = impl_->subscriber->create_datareader(t, readerQos(qos, durableSensor<M>(qos)), listener.get());
   if (!r) throw std::runtime_error("DDS: cannot create a reader for '" + topic + "'");
+  impl_->readers.emplace(topic, r);
   impl_->listeners.push_back(std::move(listener));
 }
 
@@ -285,6 +352,31 @@ bool DdsTransport::waitForSubscribers(const std::string& topic, std::size_t coun
     if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+bool DdsTransport::waitForPublishers(const std::string& topic, std::size_t count,
+                                     std::chrono::nanoseconds timeout) {
+  const auto range = impl_->readers.equal_range(topic);
+  if (range.first == range.second) {
+    throw std::logic_error("waitForPublishers: subscribe to '" + topic + "' first");
+  }
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (true) {
+    bool all = true;
+    for (auto it = range.first; it != range.second; ++it) {
+      fdds::SubscriptionMatchedStatus status;
+      it->second->get_subscription_matched_status(status);
+      all = all && status.current_count >= 0 && static_cast<std::size_t>(status.current_count) >= count;
+    }
+    if (all) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+TransportHealth DdsTransport::health() const {
+  std::lock_guard<std::mutex> lock(impl_->health_mutex);
+  return impl_->health;
 }
 
 TransportStats DdsTransport::stats() const {

@@ -93,6 +93,17 @@ struct TransportStats {
   std::uint64_t rejected = 0;   // refused on publish or dropped on receive (conversion failed)
 };
 
+// The link to the middleware as this endpoint sees it (what the nodes report in /diagnostics).
+// LCM: the tcpq connection to the hub; ROS: the master answering; DDS: the matched peers of
+// each topic (DDS has no server: "connected" stays true, peers lost and found are events).
+struct TransportHealth {
+  bool connected = true;
+  std::uint64_t outages = 0;            // times the server was lost (LCM, ROS) or a peer (DDS)
+  std::uint64_t recoveries = 0;         // times it came back (reconnected, re-registered, rematched)
+  std::uint64_t dropped_offline = 0;    // publishes dropped while not connected (LCM)
+  std::string event;                    // the latest event, for people ("" while none)
+};
+
 namespace detail {
 template <class T>
 struct NonDeduced {
@@ -144,7 +155,16 @@ class Transport {
   // timeout. LCM cannot tell and returns true at once; in-process counts local subscriptions.
   virtual bool waitForSubscribers(const std::string& topic, std::size_t count,
                                   std::chrono::nanoseconds timeout) = 0;
+  // Waits until a subscribed topic has at least `count` matched publishers (the reader side of
+  // the match, which DDS and ROS establish separately from the writer side); false on timeout.
+  // In-process (a subscription receives at once) and LCM (cannot tell) return true at once.
+  virtual bool waitForPublishers(const std::string& topic, std::size_t count, std::chrono::nanoseconds timeout) {
+    (void)topic, (void)count, (void)timeout;
+    return true;
+  }
   virtual TransportStats stats() const = 0;
+  // Thread-safe. Backends without a server (in-process) always report connected, no events.
+  virtual TransportHealth health() const { return {}; }
 
  protected:
   Transport() = default;
@@ -169,6 +189,11 @@ class Transport {
   };
   std::map<std::string, TopicInfo> topics_;
 };
+
+// Adds the health of `t` to a node's status: keys transport, transport_connected,
+// transport_outages, transport_recoveries, transport_dropped_offline, transport_event; while
+// not connected the status is raised to WARN with the event as its message.
+void reportHealth(const Transport& t, msg::DiagnosticStatus& status);
 
 // Declares (in a backend's class body) the overrides that forward to the backend's member
 // templates advertiseT<M>(topic, qos), publishT<M>(topic, qos, m), subscribeT<M>(topic, qos, cb).

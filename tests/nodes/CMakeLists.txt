@@ -8,6 +8,10 @@ add_library(holdwatch_test_support STATIC support/process.cpp support/servers.cp
 target_include_directories(holdwatch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(holdwatch_test_support PUBLIC holdwatch_transport_inprocess)
 holdwatch_project_target(holdwatch_test_support)
+if(TARGET holdwatch_lcm_hub)
+  target_compile_definitions(holdwatch_test_support PRIVATE HOLDWATCH_LCM_HUB="$<TARGET_FILE:holdwatch_lcm_hub>")
+  add_dependencies(holdwatch_test_support holdwatch_lcm_hub)
+endif()
 
 add_executable(holdwatch_transport_peer support/transport_peer.cpp)
 target_link_libraries(holdwatch_transport_peer PRIVATE holdwatch_transport holdwatch_test_support)
@@ -73,6 +77,13 @@ foreach(backend ros lcm dds)
       HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
       HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
     add_dependencies(test_nodes_processes_${backend} holdwatch_simulator_node holdwatch_predictor_node)
+    # The middleware going away and coming back during a run (tests/nodes/transport_faults_test.cpp).
+    holdwatch_nodes_test(test_nodes_faults_${backend} SERIAL SOURCES transport_faults_test.cpp LIBS holdwatch_nodes)
+    target_compile_definitions(test_nodes_faults_${backend} PRIVATE
+      HOLDWATCH_TEST_TRANSPORT="${backend}"
+      HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
+      HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
+    add_dependencies(test_nodes_faults_${backend} holdwatch_simulator_node holdwatch_predictor_node)
   endif()
 endforeach()
 

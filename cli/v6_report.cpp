@@ -19,6 +19,14 @@ std::string fmt(double v) {
   return buf;
 }
 
+// "  CAPSIZED at t = ... s" for a run stopped by a capsize, else empty.
+std::string capsize_note(const V6Row& r) {
+  if (!r.capsized) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "  CAPSIZED at t = %.2f s (run stopped)", r.run.capsize_time);
+  return buf;
+}
+
 }  // namespace
 
 V6Row v6_run(const std::string& scene_file, double wave_frequency, double duration,
@@ -74,28 +82,36 @@ int v6_report_command(const std::string& out_dir, double duration, const std::st
   std::printf("V6 decay from 15 deg, calm water (%.0f s):\n", std::min(d, 8.0));
   std::printf("%6s %12s %12s %14s %14s\n", "MC", "mean_roll_deg", "cog_shift_mm", "static_heel_deg", "wall_s");
   std::ofstream decay(dir / "v6_decay.csv");
-  decay << "moisture_content,mean_roll_second_half_rad,cog_shift_y_m,static_heel_rad,capsized,wall_s\n";
+  decay << "moisture_content,mean_roll_second_half_rad,cog_shift_y_m,static_heel_rad,capsized,"
+           "capsize_time_s,wall_s\n";
   for (const char* f : {"v6_decay_mc49.yaml", "v6_decay_mc37.yaml"}) {
     const V6Row r = v6_run(scenes + "/" + f, 0.0, std::min(d, 8.0));
-    std::printf("%6.2f %12.3f %12.3f %14.3f %14.1f\n", r.moisture_content, r.mean_roll * 180 / kPi,
-                1e3 * r.cog_shift_y, r.static_heel * 180 / kPi, r.wall_seconds);
-    decay << r.moisture_content << "," << r.mean_roll << "," << r.cog_shift_y << "," << r.static_heel << ","
-          << r.capsized << "," << r.wall_seconds << "\n";
+    std::printf("%6.2f %12.3f %12.3f %14.3f %14.1f%s\n", r.moisture_content,
+                r.mean_roll * 180 / kPi, 1e3 * r.cog_shift_y, r.static_heel * 180 / kPi,
+                r.wall_seconds, capsize_note(r).c_str());
+    decay << r.moisture_content << "," << r.mean_roll << "," << r.cog_shift_y << ","
+          << r.static_heel << "," << r.capsized << "," << (r.capsized ? r.run.capsize_time : 0.0)
+          << "," << r.wall_seconds << "\n";
     write_ship_time_series_csv((dir / (std::string(f).substr(0, std::string(f).size() - 5) + ".csv")).string(), r.run);
   }
   decay.close();
   const std::vector<V6Row> rows = v6_wave_report(scenes, mcs, ws, d);
   std::ofstream csv(dir / "v6_response.csv");
-  csv << "moisture_content,wave_frequency_rad_s,roll_amplitude_rad,mean_roll_rad,cog_shift_y_m,static_heel_rad,"
-         "capsized,wall_s\n";
-  std::printf("V6 regular waves a = 0.02 m (%.0f s, statistics over the second half):\n", d);
+  csv << "moisture_content,wave_frequency_rad_s,roll_amplitude_rad,mean_roll_rad,cog_shift_y_m,"
+         "static_heel_rad,"
+         "capsized,capsize_time_s,wall_s\n";
+  std::printf(
+      "V6 regular waves a = 0.02 m (%.0f s, statistics over the second half of the run, up to the\n"
+      "capsize where one stops it):\n",
+      d);
   std::printf("%6s %10s %14s %14s %12s %8s\n", "MC", "w_rad_s", "roll_amp_deg", "mean_roll_deg", "cog_shift_mm", "wall_s");
   for (const V6Row& r : rows) {
     std::printf("%6.2f %10.3f %14.3f %14.3f %12.3f %8.1f%s\n", r.moisture_content, r.wave_frequency,
-                r.roll_amplitude * 180 / kPi, r.mean_roll * 180 / kPi, 1e3 * r.cog_shift_y, r.wall_seconds,
-                r.capsized ? "  CAPSIZED" : "");
-    csv << r.moisture_content << "," << r.wave_frequency << "," << r.roll_amplitude << "," << r.mean_roll << ","
-        << r.cog_shift_y << "," << r.static_heel << "," << r.capsized << "," << r.wall_seconds << "\n";
+                r.roll_amplitude * 180 / kPi, r.mean_roll * 180 / kPi, 1e3 * r.cog_shift_y,
+                r.wall_seconds, capsize_note(r).c_str());
+    csv << r.moisture_content << "," << r.wave_frequency << "," << r.roll_amplitude << ","
+        << r.mean_roll << "," << r.cog_shift_y << "," << r.static_heel << "," << r.capsized << ","
+        << (r.capsized ? r.run.capsize_time : 0.0) << "," << r.wall_seconds << "\n";
   }
   csv.close();
   // Response amplitude against wave frequency, one line per MC.

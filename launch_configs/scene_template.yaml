@@ -139,11 +139,23 @@ hull:
   # quadratic_damping_ratio: 0  # B2 / (I44 + A44) [1/rad], >= 0; default 0
   # cog_offset_y_m: 0         # transverse CoG offset of the loaded ship, port positive [m]
   # gz:                       # righting arm of the loaded condition
-  #   type: wall_sided        # wall_sided | table
+  #   type: wall_sided        # wall_sided | table | section
   #   bm_m: 0.15              # BM [m], required for wall_sided: GZ = sin(phi) (GM + BM tan^2 / 2)
   #   cap_angle_deg: 40       # tan^2 held beyond this heel (deck edge / bilge) [deg], (0, 90)
   #   heel_deg: [0, 10, 20, 30, 40]          # table: heel angles [deg], ascending in [0, 180]
   #   gz_m: [0, 0.05, 0.11, 0.14, 0.12]      # table: GZ at those angles [m]
+  #   shape: rectangle        # section: the watertight hull section (hull frame: y to port, z up,
+  #                           #   roll axis at the origin), rectangle | polygon; GZ at 0..180 deg
+  #                           #   from the waterline that floats the displacement at each heel,
+  #                           #   G on the centre line where it gives gm_m (sim_core/hull/hull_section.hpp)
+  #   width_m: 0.3            # section rectangle: breadth [m], required
+  #   height_m: 0.3           # section rectangle: depth, keel to deck [m], required
+  #   bottom_z_m: -0.05       # section rectangle: keel z [m], default 0
+  #   points_m: [[-0.15, -0.05], [0.15, -0.05], [0.15, 0.25], [-0.15, 0.25]]
+  #                           # section polygon: [y, z] vertices [m], simple, symmetric about y = 0
+  #   length_m: 1.0           # section: prismatic length [m]; submerged area =
+  #                           #   displacement / (water_density length); default 1 (unit thickness)
+  #   water_density_kg_m3: 1025   # section: [kg/m^3], default 1025
   # wave_slope_coefficient: 1.0   # kappa_eff [-], 0..1; default 1 (supramax_s1: its data)
   # flooding_angle_deg: 180   # down-flooding angle [deg] (IS Code, residual area); 180 = none
   # deck_edge_angle_deg: 180  # deck-edge immersion [deg] (Grain Code heel limit); 180 = none

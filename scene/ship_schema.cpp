@@ -6,6 +6,8 @@
 #include "scene/scene.hpp"
 #include "scene/yaml_reader.hpp"
 #include "sim_core/common/constants.hpp"
+#include "sim_core/dem/hold_geometry.hpp"
+#include "sim_core/hull/hull_section.hpp"
 #include "sim_core/hull/ship_data.hpp"
 #include "sim_core/hull/supramax.hpp"
 
@@ -25,8 +27,41 @@ bool motion_is_none(const dem::PrescribedMotion& m) {
          m.tilt.angle == 0 && m.series.time.empty();
 }
 
-stability::GzCurve read_gz(YamlReader r, double gm) {
-  const std::string type = r.choice("type", "wall_sided", {"wall_sided", "table"});
+// GZ from the hull's transverse section (hull::HullSection): G is placed where it gives the ship's
+// GM, so the curve and the roll frequency agree; the displacement fixes the submerged area.
+stability::GzCurve read_section_gz(YamlReader& r, double gm, double displacement) {
+  const std::string shape = r.choice("shape", "rectangle", {"rectangle", "polygon"});
+  std::vector<dem::Vec2> outline;
+  if (shape == "rectangle") {
+    const double w = r.required_number("width_m", Range::positive());
+    const double h = r.required_number("height_m", Range::positive());
+    const double bz = r.number("bottom_z_m", 0.0);
+    outline = dem::rectangle_polygon(w, h, 0.0, bz);
+  } else {
+    for (const auto& [y, z] : r.point_list("points_m")) outline.push_back({y, z});
+    if (outline.size() < 3) r.fail("points_m", "needs at least 3 [y, z] points");
+  }
+  const double length = r.number("length_m", 1.0, Range::positive());
+  const double rho = r.number("water_density_kg_m3", 1025.0, Range::positive());
+  r.finish();
+  const std::string key = shape == "polygon" ? "points_m" : "height_m";
+  try {
+    const hull::HullSection section(outline);
+    const double area = displacement / (rho * length);
+    if (!(area < section.area())) {
+      r.fail(key, "the section (" + fmt(section.area()) +
+                      " m^2) cannot float the displacement: it needs " + fmt(area) +
+                      " m^2 submerged (displacement / (water_density_kg_m3 length_m))");
+    }
+    return section.gz_curve(area, section.cog_z_for_gm(area, gm));
+  } catch (const std::invalid_argument& e) {
+    r.fail(key, e.what());
+  }
+}
+
+stability::GzCurve read_gz(YamlReader r, double gm, double displacement) {
+  const std::string type = r.choice("type", "wall_sided", {"wall_sided", "table", "section"});
+  if (type == "section") return read_section_gz(r, gm, displacement);
   if (type == "wall_sided") {
     const double bm = r.required_number("bm_m", Range::non_negative());
     const double cap = r.number("cap_angle_deg", 40.0, {0.0, 90.0, false, false}) * kDeg;
@@ -80,7 +115,7 @@ void read_custom_ship(YamlReader& r, HullComponent& h) {
   c.linear_damping = 2.0 * zeta * *wn * *inertia;
   c.quadratic_damping = quad * *inertia;
   c.cog_offset_y = r.number("cog_offset_y_m", 0.0);
-  h.ship.gz = read_gz(r.map("gz"), *gm);
+  h.ship.gz = read_gz(r.map("gz"), *gm, c.displacement);
   h.ship.wave_slope_coefficient = r.number("wave_slope_coefficient", 1.0, Range::closed(0.0, 1.0));
   h.ship.flooding_angle = r.number("flooding_angle_deg", 180.0, Range::open_closed(0.0, 180.0)) * kDeg;
   h.ship.deck_edge_angle = r.number("deck_edge_angle_deg", 180.0, Range::open_closed(0.0, 180.0)) * kDeg;

@@ -18,8 +18,10 @@ hull:
   roll_inertia_kg_m2: 0.236        # V6, the loaded box (cargo included, added inertia included)
   natural_frequency_rad_s: 6.75    # V6; with the two above GM = 0.0731 m (derived)
   damping_ratio: 0.1               # assumed: not given by V6; sharp-bilged box at model scale
-  gz: {type: wall_sided, bm_m: 0.15, cap_angle_deg: 18.43}   # derived: BM = B^2 / (12 T); cap at
-                                   # bilge emergence atan(2 T / B)
+  # GZ at every heel from the box's section (exact waterline at each heel, large angles and
+  # capsize included); G placed to give the GM above (KG = KB + BM - GM = 0.1019 m, derived).
+  gz: {type: section, shape: rectangle, width_m: 0.3, height_m: 0.3, bottom_z_m: -0.05,   # V6
+       length_m: 1.0, water_density_kg_m3: 1000.0}   # unit-thickness section; fresh (assumed)
   wave_slope_coefficient: 1.0      # assumed (the IS Code formula exceeds 1 for this box)
   initial_roll_deg: 0
   holds:

@@ -32,35 +32,6 @@ SectionCargo section_cargo(const dem::CargoModel& m) {
   return c;
 }
 
-// Angle of vanishing stability [rad] of GZ(phi) - (transverse cos phi + vertical sin phi) on
-// [0, pi]: the first zero crossing after the maximum; 0 if the difference is never positive.
-double vanishing_angle_with_arm(const stability::GzCurve& gz, double transverse,
-                                double vertical) {
-  using stability::kGridCount;
-  using stability::kGridStep;
-  const auto e = [&](int i) {
-    const double phi = i * kGridStep;
-    return gz.samples()[i] - transverse * std::cos(phi) - vertical * std::sin(phi);
-  };
-  int imax = 0;
-  double emax = e(0);
-  for (int i = 1; i < kGridCount; ++i) {
-    const double v = e(i);
-    if (v > emax) {
-      emax = v;
-      imax = i;
-    }
-  }
-  if (!(emax > 0.0)) return 0.0;
-  double prev = emax;
-  for (int i = imax + 1; i < kGridCount; ++i) {
-    const double v = e(i);
-    if (v <= 0.0) return (i - 1 + prev / (prev - v)) * kGridStep;
-    prev = v;
-  }
-  return kPi;
-}
-
 }  // namespace
 
 waves::WaveField make_wave_field(const WavesDef& def) {
@@ -289,7 +260,7 @@ void ShipCargoSimulation::update_capsize() {
   shift_arms(transverse, vertical);
   // Toward the side the ship heels to: for phi < 0 mirror the transverse arm (GZ is odd).
   const double side = phi >= 0.0 ? 1.0 : -1.0;
-  const double limit = vanishing_angle_with_arm(ship_.gz, side * transverse, vertical);
+  const double limit = stability::vanishing_angle_under_arm(ship_.gz, side * transverse, vertical);
   if (std::abs(phi) > limit) {
     capsized_ = true;
     capsize_time_ = roll_.time;

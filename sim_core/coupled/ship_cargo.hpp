@@ -50,7 +50,9 @@
 //   an h for which the rigid limit exceeds 1 + 1e-6 (the message names the radius; a smaller
 //   coupling_interval is the remedy) and reports all three (CouplingReport).
 //
-// Events: capsize (RollState::capsized) stops the run cleanly with its time; a non-finite hull
+// Events: capsize stops the run cleanly with its time: |phi| past the angle of vanishing
+// stability of the loaded GZ under the current cargo-shift arms
+// (stability::vanishing_angle_under_arm, toward the side the ship heels to); a non-finite hull
 // or cargo state stops it as a failure. step() allocates nothing and never throws.
 #pragma once
 

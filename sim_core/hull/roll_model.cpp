@@ -5,29 +5,10 @@
 #include <stdexcept>
 
 #include "sim_core/common/constants.hpp"
+#include "sim_core/stability/criteria.hpp"
 
 namespace holdwatch::hull {
 namespace {
-
-// Angle of vanishing stability of the arm e(phi) = GZ(phi) + offset cos(phi) on [0, pi]: the
-// first zero crossing after its maximum; 0 if it has no positive part.
-double vanishing_angle(const stability::GzCurve& gz, double offset) {
-  using stability::kGridCount;
-  using stability::kGridStep;
-  auto e = [&](int i) { return gz.samples()[i] + offset * std::cos(i * kGridStep); };
-  int imax = 0;
-  for (int i = 1; i < kGridCount; ++i) {
-    if (e(i) > e(imax)) imax = i;
-  }
-  if (!(e(imax) > 0.0)) return 0.0;
-  for (int i = imax + 1; i < kGridCount; ++i) {
-    if (e(i) <= 0.0) {
-      const double f = e(i - 1) / (e(i - 1) - e(i));
-      return (i - 1 + f) * kGridStep;
-    }
-  }
-  return kPi;
-}
 
 bool finite(double a, double b, double c) {
   return std::isfinite(a) && std::isfinite(b) && std::isfinite(c);
@@ -110,8 +91,9 @@ RollModel::RollModel(const RollCoefficients& coefficients, const stability::GzCu
         "RollModel: need displacement > 0, I44 + A44 > 0, damping >= 0, cargo inertia hint >= 0");
   }
   weight_ = c_.displacement * kGravity;
-  vanish_pos_ = vanishing_angle(gz_, c_.cog_offset_y);
-  vanish_neg_ = vanishing_angle(gz_, -c_.cog_offset_y);
+  // GZ(phi) + y_G cos phi on the positive side, its mirror image on the negative side.
+  vanish_pos_ = stability::vanishing_angle_under_arm(gz_, -c_.cog_offset_y);
+  vanish_neg_ = stability::vanishing_angle_under_arm(gz_, c_.cog_offset_y);
 }
 
 double RollModel::restoring_moment(double roll) const {

@@ -140,7 +140,8 @@ class RollModel {
   double restoring_moment(double roll) const;
   /// phi'' [rad/s^2] for phi, phi' and the total external moment [N m] (no inertia hint).
   double acceleration(double roll, double roll_rate, double external_moment) const;
-  /// Angle of vanishing stability on the positive / negative side, as magnitudes [rad].
+  /// Angle of vanishing stability on the positive / negative side, as magnitudes [rad]
+  /// (stability::vanishing_angle_under_arm of GZ + y_G cos phi and of its mirror image).
   double vanishing_angle_positive() const { return vanish_pos_; }
   double vanishing_angle_negative() const { return vanish_neg_; }
 

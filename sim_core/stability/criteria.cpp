@@ -18,7 +18,42 @@ double diff_at(const GzCurve& gz, const HeelingArm& arm, int i) {
   return gz.samples()[i] - arm.samples()[i];
 }
 
+// sin and cos of the grid angles, computed once.
+struct GridTrig {
+  GridArray sin{};
+  GridArray cos{};
+  GridTrig() {
+    for (int i = 0; i < kGridCount; ++i) {
+      sin[i] = std::sin(i * kGridStep);
+      cos[i] = std::cos(i * kGridStep);
+    }
+  }
+};
+
+const GridTrig& grid_trig() {
+  static const GridTrig t;
+  return t;
+}
+
 }  // namespace
+
+double vanishing_angle_under_arm(const GzCurve& gz, double transverse, double vertical) {
+  const GridTrig& t = grid_trig();
+  const auto e = [&](int i) {
+    return gz.samples()[i] - transverse * t.cos[i] - vertical * t.sin[i];
+  };
+  int i = 1;
+  while (i < kGridCount && !(e(i) > 0.0)) ++i;
+  if (i == kGridCount) return 0.0;
+  if (i * kGridStep >= 0.5 * kPi) return 0.5 * kPi;
+  double prev = e(i);
+  for (++i; i < kGridCount; ++i) {
+    const double v = e(i);
+    if (v <= 0.0) return (i - 1 + prev / (prev - v)) * kGridStep;
+    prev = v;
+  }
+  return kPi;
+}
 
 IsCodeResult assess_is_code(const GzCurve& gz, double flooding_angle) {
   const double a30 = deg_to_rad(30.0);

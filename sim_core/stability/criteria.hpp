@@ -61,6 +61,17 @@ IsCodeResult assess_is_code(const GzCurve& gz, double flooding_angle = kPi);
 /// First intersection of GZ and lambda on [0, pi].
 StaticHeel static_heel_angle(const GzCurve& gz, const HeelingArm& arm);
 
+/// Angle of vanishing stability [rad] under the arm lambda = transverse cos phi + vertical sin
+/// phi [m]: the upper end of the range of positive stability that starts at the static heel,
+/// i.e. the first heel above the first positive GZ - lambda where it falls to <= 0 again
+/// (pi if it never does). 0 if GZ - lambda has no positive part on (0, pi); pi/2 if its first
+/// positive part begins at or beyond 90 deg (no equilibrium short of the beam ends: passing
+/// 90 deg the ship does not come back). Unlike GzCurve::vanishing_angle (the end of the range
+/// that holds the largest GZ) this follows the range the ship is in, which matters once the arm
+/// makes GZ - lambda positive again near 180 deg (a shifted cargo: lambda(pi) = -transverse).
+/// O(kGridCount) at most, no allocation.
+double vanishing_angle_under_arm(const GzCurve& gz, double transverse, double vertical = 0.0);
+
 /// Residual area from the static heel; flooding_angle [rad].
 ResidualArea residual_area(const GzCurve& gz, const HeelingArm& arm, double flooding_angle = kPi);
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -45,6 +46,30 @@ TEST(ShipRun, V6CargoShiftsAtMc49AndNotAt37) {
   EXPECT_GT(wet.static_heel, stability::deg_to_rad(0.5));
   EXPECT_LT(std::abs(dry.cog_shift_y), 3e-4);
   EXPECT_LT(std::abs(dry.mean_roll), stability::deg_to_rad(0.3));
+}
+
+TEST(ShipRun, V6Mc49AtResonanceCapsizesAndTheRunStopsThere) {
+  // The shipped resolution (726 disks), GZ from the box section: at 6.75 rad/s the MC 49 % cargo
+  // slides to the low side, the box heels beyond 90 deg with no righting arm back (the static
+  // heel under the shift arm lies past the beam ends) and the capsize event stops the run.
+  // (The coarse 180-disk cargo of the tests above shifts less and stays upright for 20 s.)
+  const V6Row r = v6_run(kScenes + "/v6_waves_mc49.yaml", 6.75, 6.0);
+  const auto& rows = r.run.rows;
+  ASSERT_FALSE(rows.empty());
+  EXPECT_TRUE(r.run.failure.empty()) << r.run.failure;
+  ASSERT_TRUE(r.capsized);
+  EXPECT_LT(r.run.capsize_time, 6.0);
+  // Stopped cleanly: the last row is the capsize, nothing after it, every row finite and no
+  // earlier row flagged.
+  EXPECT_TRUE(rows.back().capsized);
+  EXPECT_NEAR(rows.back().time, r.run.capsize_time, 1e-9);
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
+    EXPECT_FALSE(rows[i].capsized) << rows[i].time;
+    EXPECT_TRUE(std::isfinite(rows[i].roll) && std::isfinite(rows[i].static_heel.angle))
+        << rows[i].time;
+    EXPECT_LT(std::abs(rows[i].roll), 0.5 * kPi) << rows[i].time;
+  }
+  EXPECT_GT(std::abs(rows.back().roll), 0.5 * kPi);
 }
 
 TEST(ShipRun, RunCommandWritesTheShipTimeSeries) {
@@ -111,6 +136,9 @@ TEST(ShipRun, HullAndWavesSchemaErrorsNameTheKey) {
   expect_scene_error(v6, {{"hull.natural_frequency_rad_s", "7.5"}, {"hull.gm_m", "0.0731"}},
                      "hull.natural_frequency_rad_s", "disagrees");
   expect_scene_error(v6, {{"hull.gz.type", "table"}}, "hull.gz.gz_m", "as many entries");
+  expect_scene_error(v6, {{"hull.gz.water_density_kg_m3", "100"}}, "hull.gz.height_m",
+                     "cannot float");
+  expect_scene_error(v6, {{"hull.gz.shape", "sphere"}}, "hull.gz.shape", "rectangle");
   expect_scene_error(v6, {{"hull.holds", "[{name: box}]"}}, "hull.holds[0].length_m", "is required");
   expect_scene_error(v6, {{"hull.displacement_kg", "10"}}, "hull.holds", "not lighter");
   expect_scene_error(v6, {{"waves.type", "regular"}}, "waves.amplitude_m", "is required");

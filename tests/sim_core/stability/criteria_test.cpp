@@ -127,3 +127,37 @@ TEST(GrainCode, FailuresAndCapsize) {
 
 }  // namespace
 }  // namespace holdwatch::stability
+
+namespace holdwatch::stability {
+namespace {
+
+TEST(VanishingAngleUnderArm, FollowsTheRangeOfStabilityTheShipIsIn) {
+  // No arm: the same as the curve's own angle for a single positive range, loll included.
+  const GzCurve plain = GzCurve::from_table(
+      {0.0, deg_to_rad(30.0), deg_to_rad(60.0), deg_to_rad(90.0)}, {0.0, 0.3, 0.0, -0.2});
+  EXPECT_NEAR(vanishing_angle_under_arm(plain, 0.0), deg_to_rad(60.0), 1e-9);
+  const GzCurve loll = GzCurve::wall_sided(-0.2, 6.0, deg_to_rad(60.0));
+  EXPECT_NEAR(vanishing_angle_under_arm(loll, 0.0), loll.vanishing_angle(), 1e-12);
+  // A cosine arm: the range shrinks from both ends, GZ - lambda is 0 at its upper end.
+  const double v = vanishing_angle_under_arm(plain, 0.1);
+  EXPECT_GT(v, deg_to_rad(30.0));
+  EXPECT_LT(v, deg_to_rad(60.0));
+  EXPECT_NEAR(plain.gz(v) - 0.1 * std::cos(v), 0.0, 1e-4);
+  // Two positive ranges: the first one counts (the curve's own angle ends the larger one).
+  const GzCurve humps =
+      GzCurve::from_table({0.0, deg_to_rad(20.0), deg_to_rad(40.0), deg_to_rad(60.0),
+                           deg_to_rad(100.0), deg_to_rad(150.0)},
+                          {0.0, 0.02, -0.01, -0.01, 0.05, 0.02});
+  EXPECT_NEAR(vanishing_angle_under_arm(humps, 0.0), deg_to_rad(20.0 + 20.0 * 0.02 / 0.03), 1e-9);
+  EXPECT_NEAR(humps.vanishing_angle(), kPi, 1e-12);
+  // A shifted cargo whose arm exceeds GZ up to 153 deg, positive again toward 180 deg
+  // (lambda(pi) = -transverse): no equilibrium short of the beam ends, the limit is 90 deg.
+  const GzCurve low = GzCurve::wall_sided(0.0814, 0.0, deg_to_rad(40.0));
+  EXPECT_EQ(vanishing_angle_under_arm(low, 0.0847, 0.247), 0.5 * kPi);
+  // No positive part at all: 0.
+  const GzCurve negative = GzCurve::from_table({0.0, deg_to_rad(90.0)}, {0.0, -1.0});
+  EXPECT_EQ(vanishing_angle_under_arm(negative, 0.0), 0.0);
+}
+
+}  // namespace
+}  // namespace holdwatch::stability

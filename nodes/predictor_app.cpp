@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -147,6 +148,9 @@ void PredictorApp::set_origin(msg::TimeNs stamp_ns) {
   have_origin_ = true;
   // Unix-time stamps (after 1971): keep the whole second of the first one as the origin.
   origin_ns_ = stamp_ns > 365LL * 86400LL * kSecondNs ? (stamp_ns / kSecondNs) * kSecondNs : 0;
+  // Live, the receive clock restarts on the data's time line: a diagnostics time scheduled on
+  // it before the origin (Unix seconds) would otherwise not come round again.
+  if (!config_.deterministic) next_diagnostics_ = -1e300;
 }
 
 double PredictorApp::now() const {
@@ -188,11 +192,13 @@ void PredictorApp::on_imu(const msg::Imu& m) {
     const msg::TimeNs s = m.header.stamp_ns;
     if (s <= released_ns_) {
       ++stats_.late_dropped;
-    } else if (!beyond_duration(s)) {
+    } else if (beyond_duration(s)) {
+      ++stats_.beyond_duration;
+    } else {
       Input in;
       in.kind = 1;
       in.imu = m;
-      buffer_.emplace(InputKey{s, 1, 0, 0, arrival_++}, std::move(in));
+      buffer_input(InputKey{s, 1, 0, 0, arrival_++}, std::move(in));
     }
     // The watermark follows the IMU stream; a single stamp far ahead (a bad clock) does not
     // move it, five in a row do (the clock jumped).
@@ -225,7 +231,11 @@ void PredictorApp::on_pressure(int hold, int index, const msg::FluidPressure& m)
   set_origin(m.header.stamp_ns);
   if (config_.deterministic) {
     if (m.header.stamp_ns <= released_ns_ || beyond_duration(m.header.stamp_ns)) {
-      if (m.header.stamp_ns <= released_ns_) ++stats_.late_dropped;
+      if (m.header.stamp_ns <= released_ns_) {
+        ++stats_.late_dropped;
+      } else {
+        ++stats_.beyond_duration;
+      }
       return;
     }
     Input in;
@@ -233,7 +243,7 @@ void PredictorApp::on_pressure(int hold, int index, const msg::FluidPressure& m)
     in.hold = hold;
     in.index = index;
     in.pressure = m;
-    buffer_.emplace(InputKey{m.header.stamp_ns, 0, hold, index, arrival_++}, std::move(in));
+    buffer_input(InputKey{m.header.stamp_ns, 0, hold, index, arrival_++}, std::move(in));
   } else {
     const double t_now = now();
     use_pressure(hold, index, m, t_now);
@@ -270,6 +280,23 @@ void PredictorApp::use_pressure(int hold, int index, const msg::FluidPressure& m
   } else {
     ++stats_.pressure_accepted;
   }
+}
+
+void PredictorApp::buffer_input(const InputKey& key, Input&& in) {
+  buffer_.emplace(key, std::move(in));
+  if (buffer_.size() > config_.max_buffered_inputs) {
+    // Full: drop the input furthest from release (newest stamp: a flood's tail or a stamp far
+    // ahead); what is due keeps its order.
+    buffer_.erase(std::prev(buffer_.end()));
+    ++stats_.buffer_overflow_dropped;
+  }
+  stats_.max_buffered = std::max(stats_.max_buffered, buffer_.size());
+}
+
+std::uint64_t PredictorApp::dropped_inputs() const {
+  const auto flood = static_cast<std::size_t>(InputIssue::kFlood);
+  return stats_.imu_issues[flood] + stats_.pressure_issues[flood] + stats_.buffer_overflow_dropped +
+         stats_.late_dropped;
 }
 
 void PredictorApp::release_buffered(msg::TimeNs up_to_ns) {
@@ -458,13 +485,21 @@ void PredictorApp::publish_diagnostics(double t_now) {
   s.hardware_id = "predictor";
   const bool unhealthy = std::any_of(predictor_.nowcast().begin(), predictor_.nowcast().end(),
                                      [](const predictor::HoldNowcast& n) { return !n.healthy; });
+  const std::uint64_t dropped = dropped_inputs();
+  const std::uint64_t dropped_now = dropped - dropped_at_last_diagnostics_;
+  dropped_at_last_diagnostics_ = dropped;
   const bool warn = !h.lost_sensors.empty() || !h.stuck_sensors.empty() || !degraded_.empty() ||
-                    stats_.late_dropped > 0 || stats_.imu_rejected > 0 || stats_.pressure_rejected > 0;
+                    stats_.late_dropped > 0 || stats_.imu_rejected > 0 ||
+                    stats_.pressure_rejected > 0 || stats_.buffer_overflow_dropped > 0 ||
+                    dropped_now > 0;
   s.level = unhealthy ? msg::DiagnosticLevel::kError : warn ? msg::DiagnosticLevel::kWarn : msg::DiagnosticLevel::kOk;
-  s.message = unhealthy ? "a hold model is not healthy"
+  s.message = unhealthy                 ? "a hold model is not healthy"
               : !h.lost_sensors.empty() ? "pore-pressure sensors lost: " + id_list(h.lost_sensors)
-              : !h.stuck_sensors.empty() ? "pore-pressure sensors stuck: " + id_list(h.stuck_sensors)
+              : !h.stuck_sensors.empty()
+                  ? "pore-pressure sensors stuck: " + id_list(h.stuck_sensors)
               : !degraded_.empty() ? degraded_
+              : dropped_now > 0    ? "input dropped: " + std::to_string(dropped_now) +
+                                      " samples since the last status (flood, late or buffer full)"
               : stats_.imu_received == 0 ? "waiting for /hull/imu"
                                          : "running";
   const auto kv = [&](const std::string& k, const std::string& v) { s.values.push_back({k, v}); };
@@ -486,6 +521,10 @@ void PredictorApp::publish_diagnostics(double t_now) {
     }
   }
   kv("late_dropped", std::to_string(stats_.late_dropped));
+  kv("input_dropped", std::to_string(dropped));
+  kv("buffer_overflow_dropped", std::to_string(stats_.buffer_overflow_dropped));
+  kv("buffered_inputs", std::to_string(buffer_.size()));
+  kv("buffered_inputs_max", std::to_string(stats_.max_buffered));
   kv("before_first_clock", std::to_string(stats_.before_first_clock));
   kv("lost_sensors", id_list(h.lost_sensors));
   kv("stuck_sensors", id_list(h.stuck_sensors));

@@ -26,6 +26,16 @@
 //   as no input arrives later than hold_back_s of data time behind the IMU stream (such an input
 //   is counted as late and dropped). finish() drains the buffer.
 //
+// Load. Live mode keeps no queue of its own: each input is judged and used in its callback. A
+// flood costs microseconds per sample: the guards drop IMU samples and each pressure sensor's
+// readings beyond 200 Hz (kFlood), so the nowcast advances at most at that rate and the state,
+// warning and diagnostics schedules keep their periods. What waits before the callback is the
+// transport's queue: ROS and DDS keep the newest 10 sensor samples, in-process and LCM are
+// lossless, so they stay short only while the node keeps up (measured in load_test.cpp: a
+// 10 kHz IMU and 2 x 2 kHz pressure flood for 10 s). Deterministic mode bounds its reorder buffer
+// (max_buffered_inputs). Every drop is counted, and /diagnostics says "input dropped" (level
+// WARN) in the status after it.
+//
 // Threading: every public function runs on the node's thread (the one that spins the transport);
 // the only other thread is the forecast worker of live mode, which touches nothing but its
 // snapshot. Bad inputs are counted with their reason and never throw.
@@ -56,6 +66,9 @@ struct PredictorAppConfig {
   double warning_cyclic_s = 10.0;  ///< active alerts repeated this often [s]
   double diagnostics_period_s = 1.0;  ///< [s]
   double duration_s = 0;           ///< stop once the model time reaches this [s]; 0 = never
+  /// Deterministic reorder buffer bound [inputs]: beyond it the newest-stamped input is dropped
+  /// (counted, noted in /diagnostics), so a flood or stamps far ahead cannot grow memory.
+  std::size_t max_buffered_inputs = 20000;
   /// QoS of the sensor topics: kSensorData (default) or kReliable (tests, replay: no loss).
   transport::Qos sensor_qos = transport::Qos::kSensorData;
   std::string node_name = "holdwatch_predictor";
@@ -66,6 +79,9 @@ struct PredictorAppStats {
   std::uint64_t imu_received = 0, imu_accepted = 0, imu_rejected = 0;
   std::uint64_t pressure_received = 0, pressure_accepted = 0, pressure_rejected = 0;
   std::uint64_t late_dropped = 0;        ///< deterministic: arrived behind the hold-back window
+  std::uint64_t beyond_duration = 0;     ///< deterministic: stamped past the configured duration
+  std::uint64_t buffer_overflow_dropped = 0;  ///< deterministic: beyond max_buffered_inputs
+  std::size_t max_buffered = 0;          ///< deterministic: largest reorder buffer seen [inputs]
   std::uint64_t before_first_clock = 0;  ///< use_sim_time: arrived before any /clock
   std::uint64_t acks = 0, acks_refused = 0;
   std::uint64_t states_published = 0, warnings_published = 0, forecasts_published = 0;
@@ -108,6 +124,8 @@ class PredictorApp {
   bool reached_duration() const;
   const predictor::Predictor& predictor() const { return predictor_; }
   const PredictorAppStats& stats() const { return stats_; }
+  /// Inputs waiting in the deterministic reorder buffer.
+  std::size_t buffered_inputs() const { return buffer_.size(); }
 
   /// The conversions the node uses (exposed for tests).
   static predictor::ImuInput to_imu_input(const msg::Imu& m, msg::TimeNs origin_ns);
@@ -126,7 +144,9 @@ class PredictorApp {
   double now() const;
   void use_imu(const msg::Imu& m, double now);
   void use_pressure(int hold, int index, const msg::FluidPressure& m, double now);
+  void buffer_input(const InputKey& key, Input&& in);
   void release_buffered(msg::TimeNs up_to_ns);
+  std::uint64_t dropped_inputs() const;
   void after_input(double now, bool imu_used);
   void tick(double now);
   bool beyond_duration(msg::TimeNs stamp_ns) const;
@@ -164,6 +184,7 @@ class PredictorApp {
   bool forecast_in_flight_ = false;
   int forecast_members_next_ = 0;
   std::string degraded_;
+  std::uint64_t dropped_at_last_diagnostics_ = 0;
   PredictorAppStats stats_;
 };
 

@@ -97,6 +97,9 @@ GuardResult PressureGuard::check(double stamp, double pressure, double now) {
   if (stamp > now + def_.max_future) return record(InputVerdict::kRejected, InputIssue::kFuture, now);
   if (have_ && stamp < last_stamp_) return record(InputVerdict::kRejected, InputIssue::kOutOfOrder, now);
   if (have_ && stamp == last_stamp_) return record(InputVerdict::kRejected, InputIssue::kDuplicate, now);
+  if (have_ && stamp - last_stamp_ < 1.0 / def_.max_rate) {
+    return record(InputVerdict::kRejected, InputIssue::kFlood, now);
+  }
   if (!have_ || pressure != last_value_) {
     unchanged_since_ = stamp;
     stuck_ = false;

@@ -9,7 +9,8 @@
 // `max_future` -> reject; faster than `max_rate` -> drop (flood); roll or rate beyond what a
 // ship can do -> reject as implausible (the usual cause: degrees sent as radians); a gap longer
 // than `gap` -> accept, flagged; covariance[0] == -1 ("not provided") -> accept, flagged.
-// Pressure rules: non-finite or outside [min, max] absolute -> reject; the same stamp checks;
+// Pressure rules: non-finite or outside [min, max] absolute -> reject; the same stamp checks,
+// faster than `max_rate` per sensor -> drop (flood);
 // a reading unchanged to the last bit for `stuck_time` -> flagged stuck; no reading for
 // `lost_after` -> the sensor is lost (a caution) until readings return.
 #pragma once
@@ -98,6 +99,7 @@ struct PressureGuardDef {
   double stuck_time = 30;        ///< unchanged reading this long is flagged stuck [s]
   double lost_after = 10;        ///< no reading this long: sensor lost [s]
   double max_future = 1.0;       ///< [s]
+  double max_rate = 200;         ///< readings of one sensor faster than this are dropped [Hz]
 };
 
 class PressureGuard {

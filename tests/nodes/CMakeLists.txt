@@ -65,6 +65,8 @@ endif()
 # The node apps in-process (voyage, conversions, bad input) and the node processes over each
 # real transport (tests/nodes/node_processes_test.cpp, compiled once per transport).
 holdwatch_nodes_test(test_nodes_apps SOURCES apps_test.cpp LIBS holdwatch_nodes)
+# Floods of sensor input into the predictor node (10 s of wall time for the live case).
+holdwatch_nodes_test(test_nodes_load SOURCES load_test.cpp LIBS holdwatch_nodes)
 foreach(backend ros lcm dds)
   if(TARGET holdwatch_transport_${backend})
     holdwatch_nodes_test(test_nodes_processes_${backend} SERIAL SOURCES node_processes_test.cpp LIBS holdwatch_nodes)

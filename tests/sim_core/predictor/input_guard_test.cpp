@@ -74,6 +74,21 @@ TEST(PressureGuard, RangeStuckAndLost) {
   EXPECT_FALSE(g.lost(44)) << "comes back";
 }
 
+TEST(PressureGuard, AFloodIsDroppedAndTheSensorStaysAlive) {
+  PressureGuard g;  // 200 Hz per sensor at most
+  int flood = 0, accepted = 0;
+  for (int k = 0; k < 10000; ++k) {  // 10 kHz for 1 s
+    const GuardResult r = g.check(1e-4 * k, 120000 + k, 1e-4 * k);
+    flood += r.issue == InputIssue::kFlood ? 1 : 0;
+    accepted += r.verdict != InputVerdict::kRejected ? 1 : 0;
+  }
+  EXPECT_EQ(accepted + flood, 10000);
+  EXPECT_NEAR(accepted, 200, 5);
+  EXPECT_EQ(g.counters().by_issue[static_cast<int>(InputIssue::kFlood)], flood);
+  EXPECT_FALSE(g.lost(1.0));
+  EXPECT_FALSE(g.stuck());
+}
+
 TEST(PressureGuard, ASensorThatNeverReportsIsLost) {
   PressureGuard g;
   EXPECT_FALSE(g.lost(100)) << "not yet expected";

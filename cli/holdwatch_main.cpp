@@ -5,6 +5,7 @@
 #include "cli/bag_commands.hpp"
 #include "cli/commands.hpp"
 #include "cli/error_report.hpp"
+#include "cli/soak.hpp"
 #include "cli/validation_reports.hpp"
 
 namespace {
@@ -22,6 +23,9 @@ void usage(std::ostream& out) {
          "  bench forecast [--history S]                            nowcast and forecast speed on S1\n"
          "  bench stability [--quick]                               stiff and extreme cases: stable / refused / failed\n"
          "  bench replay [--bag FILE | --scene S --duration S]      replay speed against real time (default 1 h of T1)\n"
+         "  bench soak [--hours H] [--scene FILE] [--sample-minutes M] [--set k=v]...\n"
+         "        a long voyage as fast as possible (default 24 h of T1): resident memory and\n"
+         "        bookkeeping over time, warnings at the end, drift checks (exit 4 if one fails)\n"
          "  simulate <scene.yaml> [--record FILE] [--duration S] [--real-time | --rate R] [--set k=v]...\n"
          "        a voyage (simulator + predictor in-process, warnings printed); with --record the\n"
          "        simulator's topics and the scene go straight into a bag (.bag) or LCM log (.lcmlog);\n"
@@ -46,6 +50,9 @@ int main(int argc, char** argv) {
   if (command == "simulate") return holdwatch::cli::simulate_command(args);
   if (command == "replay") return holdwatch::cli::replay_command(args);
   if (command == "bench" && !args.empty() && args[0] == "replay") return holdwatch::cli::bench_replay_command(holdwatch::cli::Args(args.begin() + 1, args.end()));
+  if (command == "bench" && !args.empty() && args[0] == "soak") {
+    return holdwatch::cli::bench_soak_command(holdwatch::cli::Args(args.begin() + 1, args.end()));
+  }
   if (command == "bench") return holdwatch::cli::bench_command(args);
   if (command == "voyage") return holdwatch::cli::voyage_command(args);
   std::cerr << "holdwatch: unknown command '" << command << "'\n";

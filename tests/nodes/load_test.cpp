@@ -1,11 +1,12 @@
 // Load on the predictor node: a flood of 10 kHz IMU and of pore-pressure messages for 10 s, live
 // on the in-process bus (a flooding thread paced at the wall clock, the node spinning on its own
-// thread) and deterministic (the reorder buffer, and stamps far ahead that would never be
-// released). The flood is dropped and said so in /diagnostics, buffers and memory stay bounded,
+// thread), 3 s of it over LCM (tcpq through a hub on 127.0.0.1), and deterministic (the reorder
+// buffer, and stamps far ahead that would never be released). The flood is dropped and said so in /diagnostics, buffers and memory stay bounded,
 // the outputs keep their periods. Figures (backlog, memory) are printed, not asserted beyond
 // leak-sized bounds: timing depends on the machine.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -17,7 +18,9 @@
 
 #include "nodes/predictor_app.hpp"
 #include "nodes/transport/inprocess_transport.hpp"
+#include "nodes/transport/transport_factory.hpp"
 #include "scene/scene.hpp"
+#include "servers.hpp"
 
 namespace msg = holdwatch::nodes::msg;
 namespace tr = holdwatch::nodes::transport;
@@ -60,6 +63,31 @@ msg::FluidPressure pressure_at(msg::TimeNs stamp, double pa) {
   p.header.frame_id = "hold_1";
   p.fluid_pressure_pa = pa;
   return p;
+}
+
+constexpr int kImuPerSecond = 10000, kPressurePerSecond = 2000;
+
+// Publishes `seconds` of 10 kHz IMU and 2 kHz on each of hold 1's two pressure sensors, stamps
+// exactly that far apart from stamp0, each published no earlier than start + its offset (behind
+// it when the thread is late, then catching up in a burst).
+void flood_sensors(tr::Transport& t, std::chrono::steady_clock::time_point start, msg::TimeNs stamp0, int seconds) {
+  const tr::Topic<msg::Imu> imu = tr::topics::hullImu();
+  const tr::Topic<msg::FluidPressure> p0 = tr::topics::porePressure(1, 0), p1 = tr::topics::porePressure(1, 1);
+  const int step = kImuPerSecond / kPressurePerSecond;
+  for (long k = 0; k < static_cast<long>(kImuPerSecond) * seconds; ++k) {
+    std::this_thread::sleep_until(start + std::chrono::microseconds(100 * k));
+    const msg::TimeNs stamp = stamp0 + 100000LL * k;
+    t.publish(imu, imu_at(stamp, 0.05 * std::sin(6e-5 * static_cast<double>(k))));
+    if (k % step == 0) {
+      t.publish(p0, pressure_at(stamp, 150000.0 + static_cast<double>(k % 977)));
+      t.publish(p1, pressure_at(stamp, 160000.0 + static_cast<double>(k % 991)));
+    }
+  }
+}
+
+msg::TimeNs unix_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
 }
 
 struct Observed {
@@ -111,28 +139,12 @@ TEST(PredictorLoad, LiveFloodOfImuAndPressureIsDroppedAndOutputsKeepTheirRate) {
   std::thread node_thread([&] { app.run(&stop); });
 
   const long rss0 = rss_kb();
-  constexpr int kImuPerSecond = 10000, kPressurePerSecond = 2000, kSeconds = 10;
+  constexpr int kSeconds = 10;
   const auto start = std::chrono::steady_clock::now();
-  const msg::TimeNs stamp0 = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                 std::chrono::system_clock::now().time_since_epoch())
-                                 .count();
+  const msg::TimeNs stamp0 = unix_now_ns();
   std::atomic<bool> flooding{true};
   std::thread flood([&] {
-    const tr::Topic<msg::Imu> imu = tr::topics::hullImu();
-    const tr::Topic<msg::FluidPressure> p0 = tr::topics::porePressure(1, 0),
-                                        p1 = tr::topics::porePressure(1, 1);
-    const int step = kImuPerSecond / kPressurePerSecond;
-    for (long k = 0; k < static_cast<long>(kImuPerSecond) * kSeconds; ++k) {
-      // Stamps exactly 10 kHz apart, published no earlier than their stamp (behind it when the
-      // thread is late, then catching up in a burst).
-      std::this_thread::sleep_until(start + std::chrono::microseconds(100 * k));
-      const msg::TimeNs stamp = stamp0 + 100000LL * k;
-      flooder.publish(imu, imu_at(stamp, 0.05 * std::sin(6e-5 * static_cast<double>(k))));
-      if (k % step == 0) {
-        flooder.publish(p0, pressure_at(stamp, 150000.0 + static_cast<double>(k % 977)));
-        flooder.publish(p1, pressure_at(stamp, 160000.0 + static_cast<double>(k % 991)));
-      }
-    }
+    flood_sensors(flooder, start, stamp0, kSeconds);
     flooding = false;
   });
   // Watch the backlog (published by the flooder, not yet run by the node) and memory.
@@ -240,6 +252,53 @@ TEST(PredictorLoad, DeterministicFloodKeepsTheReorderBufferBounded) {
   expect_state_period(seen, 1.0);
   EXPECT_TRUE(any_dropped_note(seen));
   EXPECT_LT(max_rss - rss0, 100 * 1024L);
+}
+
+TEST(PredictorLoad, LiveFloodOverLcmThroughTheHub) {
+  const std::vector<std::string> names = tr::availableTransports();
+  if (std::find(names.begin(), names.end(), "lcm") == names.end()) GTEST_SKIP() << "built without LCM";
+  holdwatch::test_support::LcmHub hub;
+  tr::TransportOptions o;
+  o.lcm.url = hub.url();
+  std::unique_ptr<tr::Transport> node = tr::makeTransport("lcm", o);
+  std::unique_ptr<tr::Transport> flooder = tr::makeTransport("lcm", o);
+  hn::PredictorAppConfig c;
+  c.state_period_s = 1.0;
+  hn::PredictorApp app(*node, *scene().predictor, c);
+  constexpr int kSeconds = 3;
+  const std::uint64_t published = static_cast<std::uint64_t>(kImuPerSecond + 2 * kPressurePerSecond) * kSeconds;
+  std::atomic<bool> flood_done{false};
+  // The node's thread spins until it has everything (tcpq is lossless) or 20 s after the flood.
+  std::thread node_thread([&] {
+    auto give_up = std::chrono::steady_clock::time_point::max();
+    while (app.stats().imu_received + app.stats().pressure_received < published &&
+           std::chrono::steady_clock::now() < give_up) {
+      node->spinFor(std::chrono::milliseconds(10));
+      app.spinOnce();
+      if (flood_done && give_up == std::chrono::steady_clock::time_point::max()) {
+        give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+      }
+    }
+    app.finish();
+  });
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // the hub registers the subscriptions
+  const long rss0 = rss_kb();
+  flood_sensors(*flooder, std::chrono::steady_clock::now(), unix_now_ns(), kSeconds);
+  flood_done = true;
+  node_thread.join();
+  const long rss1 = rss_kb();
+  const hn::PredictorAppStats& s = app.stats();
+  std::printf("lcm flood: %llu of %llu messages received, %llu IMU accepted; RSS %ld -> %ld kB\n",
+              static_cast<unsigned long long>(s.imu_received + s.pressure_received),
+              static_cast<unsigned long long>(published), static_cast<unsigned long long>(s.imu_accepted), rss0, rss1);
+  // tcpq delivers in order and without loss once subscribed.
+  EXPECT_EQ(s.imu_received, static_cast<std::uint64_t>(kImuPerSecond) * kSeconds);
+  EXPECT_EQ(s.pressure_received, 2u * kPressurePerSecond * kSeconds);
+  EXPECT_GE(s.imu_accepted, 3u * 195u);
+  EXPECT_LE(s.imu_accepted, 3u * 201u);
+  EXPECT_EQ(s.imu_accepted + s.imu_issues[static_cast<std::size_t>(InputIssue::kFlood)], s.imu_received);
+  EXPECT_GE(s.states_published, 3u);
+  EXPECT_LT(rss1 - rss0, 100 * 1024L);
 }
 
 }  // namespace

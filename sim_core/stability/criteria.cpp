@@ -74,9 +74,14 @@ IsCodeResult assess_is_code(const GzCurve& gz, double flooding_angle) {
 }
 
 StaticHeel static_heel_angle(const GzCurve& gz, const HeelingArm& arm) {
-  if (diff_at(gz, arm, 0) >= 0.0) return {0.0, true};
+  // A non-finite arm (from a diverged cargo state) has no equilibrium: reported as capsize, and
+  // no angle is ever interpolated from a NaN (residual_area indexes the grid with it).
+  const double d_start = diff_at(gz, arm, 0);
+  if (!std::isfinite(d_start)) return {kPi, false};
+  if (d_start >= 0.0) return {0.0, true};
   for (int i = 1; i < kGridCount; ++i) {
     const double d1 = diff_at(gz, arm, i);
+    if (!std::isfinite(d1)) return {kPi, false};
     if (d1 >= 0.0) {
       const double d0 = diff_at(gz, arm, i - 1);
       const double f = -d0 / (d1 - d0);
@@ -104,6 +109,7 @@ ResidualArea residual_area(const GzCurve& gz, const HeelingArm& arm, double floo
   r.end_angle = end;
   const GridArray arm_area = grid_cumulative(arm.samples());
   r.area = gz.area(heel.angle, end) - grid_integral(arm.samples(), arm_area, heel.angle, end);
+  if (!std::isfinite(r.area)) r.area = 0.0;  // a non-finite arm beyond the heel: no residual claimed
   return r;
 }
 

@@ -58,7 +58,7 @@ struct GrainCodeResult {
 /// IS Code 2.2; flooding_angle theta_f [rad] (pi: no openings).
 IsCodeResult assess_is_code(const GzCurve& gz, double flooding_angle = kPi);
 
-/// First intersection of GZ and lambda on [0, pi].
+/// First intersection of GZ and lambda on [0, pi]; not found (capsize) for a non-finite arm.
 StaticHeel static_heel_angle(const GzCurve& gz, const HeelingArm& arm);
 
 /// Angle of vanishing stability [rad] under the arm lambda = transverse cos phi + vertical sin

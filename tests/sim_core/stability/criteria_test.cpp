@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace holdwatch::stability {
 namespace {
@@ -130,6 +131,25 @@ TEST(GrainCode, FailuresAndCapsize) {
 
 namespace holdwatch::stability {
 namespace {
+
+TEST(GrainCode, NonFiniteArmIsACapsizeNotACrash) {
+  // A diverged cargo state: its CoG at -inf (arm -inf sin phi, NaN at 0 deg) or NaN.
+  const GzCurve c = sine_curve(1.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const HeelingArm& arm : {HeelingArm::from_cargo_shift(1e6, 0.0, -inf, 1e7),
+                                HeelingArm::from_cargo_shift(1e6, inf, 0.0, 1e7),
+                                HeelingArm::from_cargo_shift(1e6, std::nan(""), 0.0, 1e7)}) {
+    const StaticHeel h = static_heel_angle(c, arm);
+    EXPECT_FALSE(h.found);
+    EXPECT_EQ(h.angle, kPi);
+    const ResidualArea r = residual_area(c, arm);
+    EXPECT_EQ(r.area, 0.0);
+    const GrainCodeResult g = assess_grain_code(c, arm);
+    EXPECT_TRUE(g.capsizes);
+    EXPECT_FALSE(g.all_pass);
+    EXPECT_TRUE(std::isfinite(g.residual_area.value));
+  }
+}
 
 TEST(VanishingAngleUnderArm, FollowsTheRangeOfStabilityTheShipIsIn) {
   // No arm: the same as the curve's own angle for a single positive range, loll included.

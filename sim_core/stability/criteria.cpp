@@ -18,7 +18,42 @@ double diff_at(const GzCurve& gz, const HeelingArm& arm, int i) {
   return gz.samples()[i] - arm.samples()[i];
 }
 
+// sin and cos of the grid angles, computed once.
+struct GridTrig {
+  GridArray sin{};
+  GridArray cos{};
+  GridTrig() {
+    for (int i = 0; i < kGridCount; ++i) {
+      sin[i] = std::sin(i * kGridStep);
+      cos[i] = std::cos(i * kGridStep);
+    }
+  }
+};
+
+const GridTrig& grid_trig() {
+  static const GridTrig t;
+  return t;
+}
+
 }  // namespace
+
+double vanishing_angle_under_arm(const GzCurve& gz, double transverse, double vertical) {
+  const GridTrig& t = grid_trig();
+  const auto e = [&](int i) {
+    return gz.samples()[i] - transverse * t.cos[i] - vertical * t.sin[i];
+  };
+  int i = 1;
+  while (i < kGridCount && !(e(i) > 0.0)) ++i;
+  if (i == kGridCount) return 0.0;
+  if (i * kGridStep >= 0.5 * kPi) return 0.5 * kPi;
+  double prev = e(i);
+  for (++i; i < kGridCount; ++i) {
+    const double v = e(i);
+    if (v <= 0.0) return (i - 1 + prev / (prev - v)) * kGridStep;
+    prev = v;
+  }
+  return kPi;
+}
 
 IsCodeResult assess_is_code(const GzCurve& gz, double flooding_angle) {
   const double a30 = deg_to_rad(30.0);
@@ -39,9 +74,14 @@ IsCodeResult assess_is_code(const GzCurve& gz, double flooding_angle) {
 }
 
 StaticHeel static_heel_angle(const GzCurve& gz, const HeelingArm& arm) {
-  if (diff_at(gz, arm, 0) >= 0.0) return {0.0, true};
+  // A non-finite arm (from a diverged cargo state) has no equilibrium: reported as capsize, and
+  // no angle is ever interpolated from a NaN (residual_area indexes the grid with it).
+  const double d_start = diff_at(gz, arm, 0);
+  if (!std::isfinite(d_start)) return {kPi, false};
+  if (d_start >= 0.0) return {0.0, true};
   for (int i = 1; i < kGridCount; ++i) {
     const double d1 = diff_at(gz, arm, i);
+    if (!std::isfinite(d1)) return {kPi, false};
     if (d1 >= 0.0) {
       const double d0 = diff_at(gz, arm, i - 1);
       const double f = -d0 / (d1 - d0);
@@ -69,6 +109,7 @@ ResidualArea residual_area(const GzCurve& gz, const HeelingArm& arm, double floo
   r.end_angle = end;
   const GridArray arm_area = grid_cumulative(arm.samples());
   r.area = gz.area(heel.angle, end) - grid_integral(arm.samples(), arm_area, heel.angle, end);
+  if (!std::isfinite(r.area)) r.area = 0.0;  // a non-finite arm beyond the heel: no residual claimed
   return r;
 }
 

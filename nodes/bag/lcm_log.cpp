@@ -6,8 +6,10 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <map>
 
+#include "nodes/bag/wire_check.hpp"
 #include "nodes/transport/convert_common.hpp"
 #include "nodes/transport/lcm_converters.hpp"
 
@@ -141,6 +143,11 @@ template <> struct LcmOf<MessageKind::kTruth> { using T = holdwatch_lcm::Truth; 
 template <MessageKind K>
 AnyMessage decodeAs(const std::vector<std::uint8_t>& data) {
   using L = typename LcmOf<K>::T;
+  // lcm-gen's decoder sizes arrays from counts on the wire before it checks the bytes left.
+  const std::string problem = lcmWireProblem(L::getTypeName(), data.data(), data.size());
+  if (!problem.empty()) {
+    throw BagError(std::string("the holdwatch_lcm::") + L::getTypeName() + " is damaged: " + problem);
+  }
   L l;
   const int n = static_cast<int>(data.size());
   if (l.decode(data.data(), 0, n) != n) {
@@ -210,7 +217,10 @@ bool LcmLogReader::readEvent(std::ifstream& in, Event& e) {
   e.number = static_cast<std::int64_t>(be64(head + 4));
   e.timestamp_us = static_cast<std::int64_t>(be64(head + 12));
   const std::uint32_t channel_len = be32(head + 20), data_len = be32(head + 24);
-  if (channel_len == 0 || channel_len > 255 || e.timestamp_us < 0 || data_len > (1u << 30)) {
+  // A timestamp must fit msg::TimeNs once in nanoseconds.
+  constexpr std::int64_t kMaxTimestampUs = std::numeric_limits<std::int64_t>::max() / 1000;
+  if (channel_len == 0 || channel_len > 255 || e.timestamp_us < 0 || e.timestamp_us > kMaxTimestampUs ||
+      data_len > (1u << 30)) {
     throw BagError(path_ + ": corrupt: event " + std::to_string(events_) + " at byte " +
                    std::to_string(start) + " has an impossible header (channel length " +
                    std::to_string(channel_len) + ", data length " + std::to_string(data_len) +

@@ -11,6 +11,7 @@
 #include <map>
 
 #include "nodes/bag/rosbag_check.hpp"
+#include "nodes/bag/wire_check.hpp"
 #include "nodes/transport/ros_converters.hpp"
 
 namespace holdwatch::nodes::bag {
@@ -46,12 +47,25 @@ template <> struct RosOf<MessageKind::kSceneText> { using T = std_msgs::String; 
 template <MessageKind K>
 AnyMessage convertAs(const rosbag::MessageInstance& m) {
   using Ros = typename RosOf<K>::T;
-  const boost::shared_ptr<Ros> p = m.instantiate<Ros>();
-  if (!p) throw BagError("the message is not a " + std::string(rosTypeName(K)));
+  if (m.getDataType() != ros::message_traits::datatype<Ros>()) {
+    throw BagError("the message is not a " + std::string(rosTypeName(K)));
+  }
+  // The bytes are bounds-checked by the definition before roscpp sizes its arrays from them
+  // (wire_check.hpp): a damaged array length must not become a gigabyte allocation.
+  std::vector<std::uint8_t> bytes(m.size());
+  ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  m.write(out);
+  const std::string problem = rosWireProblem(ros::message_traits::datatype<Ros>(),
+                                             ros::message_traits::definition<Ros>(), bytes.data(),
+                                             bytes.size());
+  if (!problem.empty()) throw BagError("the " + std::string(rosTypeName(K)) + " is damaged: " + problem);
+  Ros p;
+  ros::serialization::IStream in(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  ros::serialization::deserialize(in, p);
   if constexpr (K == MessageKind::kSceneText) {
-    return AnyMessage(SceneText{p->data});
+    return AnyMessage(SceneText{p.data});
   } else {
-    return AnyMessage(tr::RosConverter::fromMessage(*p));
+    return AnyMessage(tr::RosConverter::fromMessage(p));
   }
 }
 

@@ -5,7 +5,7 @@ if(NOT TARGET holdwatch_bag)
 endif()
 
 set(bag_test_sources rosbag_io_test.cpp rosbag_errors_test.cpp foreign_bag_test.cpp
-                     recording_transport_test.cpp)
+                     recording_transport_test.cpp wire_check_test.cpp)
 if(TARGET holdwatch_msgs_lcm)
   list(APPEND bag_test_sources lcm_log_test.cpp)
 endif()

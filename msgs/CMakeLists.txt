@@ -89,6 +89,10 @@ if(HOLDWATCH_WITH_DDS)
   add_library(holdwatch_msgs_dds STATIC ${dds_out}/holdwatch.cxx ${dds_out}/holdwatchPubSubTypes.cxx)
   set_target_properties(holdwatch_msgs_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_options(holdwatch_msgs_dds PRIVATE -w)
+  if(HOLDWATCH_FUZZ)  # the generated deserializers are what fuzz_dds_messages exercises
+    target_compile_options(holdwatch_msgs_dds PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                           -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  endif()
   target_include_directories(holdwatch_msgs_dds SYSTEM PUBLIC ${dds_out})
   target_link_libraries(holdwatch_msgs_dds PUBLIC fastrtps fastcdr)
 endif()

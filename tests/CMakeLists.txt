@@ -26,6 +26,7 @@ holdwatch_test_binary(test_cli cli holdwatch_cli_lib)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/CMakeLists.txt)
   add_subdirectory(nodes)
 endif()
+add_subdirectory(fuzz)  # the fuzz targets' corpora replayed (libFuzzer runs: HOLDWATCH_FUZZ)
 
 # The physics core stays free of middleware and YAML headers.
 add_test(NAME sim_core_has_no_middleware_includes

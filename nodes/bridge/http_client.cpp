@@ -38,6 +38,8 @@ int tcp_connect(const std::string& host, int port, std::chrono::milliseconds tim
 }
 
 namespace {
+constexpr std::size_t kMaxResponseBytes = 16u << 20;
+
 bool send_all(int fd, const std::string& data) {
   std::size_t sent = 0;
   while (sent < data.size()) {
@@ -53,17 +55,26 @@ std::string lower(std::string s) {
   return s;
 }
 
+// Appends the chunks of a chunked body to `out`; false when a chunk size is not hex or a chunk
+// runs past the end.
 bool decode_chunked(const std::string& in, std::string* out) {
   std::size_t pos = 0;
   while (true) {
     const std::size_t eol = in.find("\r\n", pos);
     if (eol == std::string::npos) return false;
-    const unsigned long size = std::strtoul(in.substr(pos, eol - pos).c_str(), nullptr, 16);
+    std::string line = in.substr(pos, eol - pos);
+    line.erase(std::min(line.find(';'), line.size()));  // chunk extensions
+    if (line.empty() || line.size() > 15 || line.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos) {
+      return false;
+    }
+    const std::size_t size = std::stoull(line, nullptr, 16);
     pos = eol + 2;
     if (size == 0) return true;
-    if (pos + size > in.size()) return false;
+    if (size > in.size() - pos) return false;
     out->append(in, pos, size);
-    pos += size + 2;
+    pos += size;
+    if (in.compare(pos, 2, "\r\n") != 0) return false;
+    pos += 2;
   }
 }
 }  // namespace
@@ -98,17 +109,35 @@ HttpResponse http_request(const std::string& host, int port, const std::string& 
     }
     if (n == 0) break;
     raw.append(buf, static_cast<std::size_t>(n));
+    // Signal K's REST answers are small; a peer that never stops sending is not a server.
+    if (raw.size() > kMaxResponseBytes) {
+      close(fd);
+      r.error = "response larger than " + std::to_string(kMaxResponseBytes) + " bytes";
+      return r;
+    }
   }
   close(fd);
+  HttpResponse parsed = parse_http_response(raw);
+  if (parsed.status == 0 && !r.error.empty()) parsed.error = r.error;  // the recv error says more
+  return parsed;
+}
+
+HttpResponse parse_http_response(const std::string& raw) {
+  HttpResponse r;
   const std::size_t head_end = raw.find("\r\n\r\n");
   if (head_end == std::string::npos || raw.compare(0, 5, "HTTP/") != 0) {
-    if (r.error.empty()) r.error = "no HTTP response";
+    r.error = "no HTTP response";
     return r;
   }
-  r.error.clear();
+  const std::size_t line_end = raw.find("\r\n");
   const std::size_t sp = raw.find(' ');
-  r.status = std::atoi(raw.c_str() + sp + 1);
-  std::size_t pos = raw.find("\r\n") + 2;
+  if (sp == std::string::npos || sp + 4 > line_end || !std::isdigit(static_cast<unsigned char>(raw[sp + 1])) ||
+      !std::isdigit(static_cast<unsigned char>(raw[sp + 2])) || !std::isdigit(static_cast<unsigned char>(raw[sp + 3]))) {
+    r.error = "no HTTP status code";
+    return r;
+  }
+  r.status = (raw[sp + 1] - '0') * 100 + (raw[sp + 2] - '0') * 10 + (raw[sp + 3] - '0');
+  std::size_t pos = line_end + 2;
   while (pos < head_end) {
     const std::size_t eol = raw.find("\r\n", pos);
     const std::string line = raw.substr(pos, eol - pos);
@@ -122,7 +151,7 @@ HttpResponse http_request(const std::string& host, int port, const std::string& 
   }
   const std::string payload = raw.substr(head_end + 4);
   if (lower(r.headers["transfer-encoding"]) == "chunked") {
-    if (!decode_chunked(payload, &r.body)) r.error = "truncated chunked body";
+    if (!decode_chunked(payload, &r.body)) r.error = "truncated or malformed chunked body";
   } else {
     r.body = payload;
   }

@@ -16,6 +16,11 @@ struct HttpResponse {
   std::string error;
 };
 
+/// Parses a whole response as read off the connection (status line, headers, a Content-Length
+/// or chunked body). Sets `error` (status 0) when it is not an HTTP response, and `error` with
+/// the status kept when the body is malformed or cut short.
+HttpResponse parse_http_response(const std::string& raw);
+
 /// Connects to host:port (an IPv4 address), sends the request and reads the whole response.
 HttpResponse http_request(const std::string& host, int port, const std::string& method, const std::string& target,
                           const std::string& body = {}, const std::string& content_type = "application/json",

@@ -136,11 +136,13 @@ std::vector<DisplayCommand> StatusTracker::on_message(const std::string& text) {
       if (!value.contains("status") || !value["status"].is_object()) continue;
       const json& st = value["status"];
       Seen& seen = seen_[path];
-      const bool acknowledged = st.value("acknowledged", false);
+      // json::value() throws on a field of another type: a server's odd status is not ours to crash on.
+      const bool acknowledged = st.contains("acknowledged") && st["acknowledged"].is_boolean() &&
+                                st["acknowledged"].get<bool>();
       const std::string at = st.contains("acknowledgedAt") && st["acknowledgedAt"].is_string()
                                  ? st["acknowledgedAt"].get<std::string>()
                                  : std::string();
-      const bool silenced = st.value("silenced", false);
+      const bool silenced = st.contains("silenced") && st["silenced"].is_boolean() && st["silenced"].get<bool>();
       const Alert* a = manager_.find(it->second.first, it->second.second);
       const bool needs_ack = a && (a->state == AlertState::kActiveUnacknowledged ||
                                    a->state == AlertState::kActiveSilenced ||

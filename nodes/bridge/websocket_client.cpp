@@ -72,9 +72,18 @@ bool WebSocketClient::connect(const std::string& host, int port, const std::stri
       return false;
     }
     buffer_.insert(0, ignored);  // read_exact consumed it; keep it in the buffer
+    if (buffer_.size() > 65536) {
+      error_ = "handshake response without an end";
+      ::close(fd_);
+      fd_ = -1;
+      return false;
+    }
   }
   const std::string head = buffer_.substr(0, head_end);
   buffer_.erase(0, head_end + 4);
+  reader_ = FrameReader();
+  reader_.append(buffer_.data(), buffer_.size());
+  buffer_.clear();
   if (head.compare(0, 12, "HTTP/1.1 101") != 0) {
     error_ = "upgrade refused: " + head.substr(0, head.find("\r\n"));
     ::close(fd_);
@@ -133,53 +142,114 @@ bool WebSocketClient::send_text(const std::string& text) {
   return true;
 }
 
+bool WebSocketClient::fill(std::chrono::steady_clock::time_point deadline) {
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+  if (left.count() <= 0) return false;
+  pollfd p{fd_, POLLIN, 0};
+  if (poll(&p, 1, static_cast<int>(left.count())) <= 0) return false;
+  char buf[8192];
+  const ssize_t got = recv(fd_, buf, sizeof buf, 0);
+  if (got <= 0) return false;
+  reader_.append(buf, static_cast<std::size_t>(got));
+  return true;
+}
+
 std::optional<std::string> WebSocketClient::receive_text(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::string message;
+  std::optional<std::chrono::steady_clock::time_point> frame_deadline;
   while (fd_ >= 0) {
-    std::string h;
-    if (!read_exact(2, &h, deadline)) return std::nullopt;
-    const auto b0 = static_cast<unsigned char>(h[0]);
-    const auto b1 = static_cast<unsigned char>(h[1]);
-    std::uint64_t n = b1 & 0x7F;
-    std::string ext;
-    if (n == 126) {
-      if (!read_exact(2, &ext, deadline)) return std::nullopt;
-      n = (static_cast<unsigned char>(ext[0]) << 8u) | static_cast<unsigned char>(ext[1]);
-    } else if (n == 127) {
-      if (!read_exact(8, &ext, deadline)) return std::nullopt;
-      n = 0;
-      for (char c : ext) n = (n << 8u) | static_cast<unsigned char>(c);
-    }
-    std::string mask;
-    if (b1 & 0x80) {
-      if (!read_exact(4, &mask, deadline)) return std::nullopt;
-    }
-    std::string payload;
-    // A frame that started arriving is read to its end (up to 5 s more) so the stream stays
-    // aligned even when the caller's timeout is short.
-    if (!read_exact(static_cast<std::size_t>(n), &payload, std::max(deadline, std::chrono::steady_clock::now() +
-                                                                                std::chrono::seconds(5)))) {
-      error_ = "truncated frame";
-      return std::nullopt;
-    }
-    if (!mask.empty()) {
-      for (std::size_t i = 0; i < payload.size(); ++i) payload[i] = static_cast<char>(payload[i] ^ mask[i % 4]);
-    }
-    const int opcode = b0 & 0x0F;
-    if (opcode == 0x8) {
-      ::close(fd_);
-      fd_ = -1;
-      error_ = "closed by peer";
-      return std::nullopt;
-    }
-    if (opcode == 0x9) {
-      send_frame(0xA, payload);
+    std::optional<FrameReader::Event> e = reader_.next();
+    if (!e) {
+      if (!reader_.error().empty()) {
+        error_ = "protocol error: " + reader_.error();
+        ::close(fd_);
+        fd_ = -1;
+        return std::nullopt;
+      }
+      // A frame that started arriving is read to its end (up to 5 s more) so the stream stays
+      // aligned even when the caller's timeout is short.
+      if (reader_.mid_frame() && !frame_deadline) {
+        frame_deadline = std::max(deadline, std::chrono::steady_clock::now() + std::chrono::seconds(5));
+      }
+      if (!fill(frame_deadline ? *frame_deadline : deadline)) {
+        if (reader_.mid_frame()) error_ = "truncated frame";
+        return std::nullopt;
+      }
       continue;
     }
-    if (opcode == 0xA) continue;
-    message += payload;
-    if (b0 & 0x80) return message;
+    frame_deadline.reset();
+    switch (e->kind) {
+      case FrameReader::Event::Kind::kClose:
+        ::close(fd_);
+        fd_ = -1;
+        error_ = "closed by peer";
+        return std::nullopt;
+      case FrameReader::Event::Kind::kPing:
+        send_frame(0xA, e->payload);
+        break;
+      case FrameReader::Event::Kind::kPong:
+        break;
+      case FrameReader::Event::Kind::kText:
+        return std::move(e->payload);
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<FrameReader::Event> FrameReader::next() {
+  while (error_.empty()) {
+    if (buffer_.size() < 2) return std::nullopt;
+    const auto b0 = static_cast<unsigned char>(buffer_[0]);
+    const auto b1 = static_cast<unsigned char>(buffer_[1]);
+    std::size_t at = 2;
+    std::uint64_t n = b1 & 0x7F;
+    if (n == 126) {
+      if (buffer_.size() < at + 2) return std::nullopt;
+      n = (static_cast<unsigned>(static_cast<unsigned char>(buffer_[2])) << 8u) | static_cast<unsigned char>(buffer_[3]);
+      at += 2;
+    } else if (n == 127) {
+      if (buffer_.size() < at + 8) return std::nullopt;
+      n = 0;
+      for (std::size_t i = 0; i < 8; ++i) n = (n << 8u) | static_cast<unsigned char>(buffer_[at + i]);
+      at += 8;
+    }
+    const int opcode = b0 & 0x0F;
+    const bool fin = (b0 & 0x80) != 0;
+    const bool control = (opcode & 0x8) != 0;
+    if (b0 & 0x70) {
+      error_ = "a frame with reserved bits set (no extension was agreed)";
+    } else if (opcode != 0x0 && opcode != 0x1 && opcode != 0x2 && opcode != 0x8 && opcode != 0x9 && opcode != 0xA) {
+      error_ = "a frame of reserved opcode " + std::to_string(opcode);
+    } else if (control && (!fin || n > 125)) {
+      error_ = "a fragmented or oversized control frame";
+    } else if (n > kMaxMessageBytes - (control ? 0 : message_.size())) {
+      error_ = "a message longer than " + std::to_string(kMaxMessageBytes) + " bytes";
+    } else if (opcode == 0x0 && !in_message_) {
+      error_ = "a continuation frame without a message to continue";
+    } else if ((opcode == 0x1 || opcode == 0x2) && in_message_) {
+      error_ = "a new message inside a fragmented one";
+    }
+    if (!error_.empty()) return std::nullopt;
+    const bool masked = (b1 & 0x80) != 0;
+    const std::size_t mask_at = at;
+    if (masked) at += 4;
+    if (buffer_.size() < at || buffer_.size() - at < n) return std::nullopt;
+    std::string payload = buffer_.substr(at, static_cast<std::size_t>(n));
+    if (masked) {
+      for (std::size_t i = 0; i < payload.size(); ++i) payload[i] = static_cast<char>(payload[i] ^ buffer_[mask_at + i % 4]);
+    }
+    buffer_.erase(0, at + static_cast<std::size_t>(n));
+    if (opcode == 0x8) return Event{Event::Kind::kClose, std::move(payload)};
+    if (opcode == 0x9) return Event{Event::Kind::kPing, std::move(payload)};
+    if (opcode == 0xA) return Event{Event::Kind::kPong, std::move(payload)};
+    // Binary messages are joined like text ones: Signal K sends text only.
+    message_ += payload;
+    in_message_ = !fin;
+    if (fin) {
+      Event e{Event::Kind::kText, std::move(message_)};
+      message_.clear();
+      return e;
+    }
   }
   return std::nullopt;
 }

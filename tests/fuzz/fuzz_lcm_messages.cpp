@@ -1,0 +1,54 @@
+// LCM decoding of every holdwatch type as the LCM log reader does it: the bounds check by the
+// .lcm definitions (wire_check.hpp), lcm-gen's decode, then the converter to the plain message.
+// The first byte picks the type; the rest is the encoding after the 8-byte fingerprint, which
+// is prepended here so that the fuzzer does not have to find it.
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "nodes/bag/wire_check.hpp"
+#include "nodes/transport/lcm_converters.hpp"
+
+namespace {
+
+namespace tr = holdwatch::nodes::transport;
+
+template <class L>
+void decode(const std::uint8_t* data, std::size_t size) {
+  std::vector<std::uint8_t> buf(8 + size);
+  const std::int64_t hash = L::getHash();
+  for (int k = 0; k < 8; ++k) buf[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(static_cast<std::uint64_t>(hash) >> (56 - 8 * k));
+  if (size) std::memcpy(buf.data() + 8, data, size);
+  if (!holdwatch::nodes::bag::lcmWireProblem(L::getTypeName(), buf.data(), buf.size()).empty()) return;
+  L m;
+  // The check passed, so the decoder must accept the bytes.
+  if (m.decode(buf.data(), 0, static_cast<int>(buf.size())) < 0) __builtin_trap();
+  try {
+    tr::LcmConverter::fromMessage(m);
+  } catch (const std::invalid_argument&) {
+    // A value the plain message cannot hold: refused.
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1 || size > (1u << 20)) return 0;
+  const std::uint8_t* p = data + 1;
+  const std::size_t n = size - 1;
+  switch (data[0] % 9) {
+    case 0: decode<holdwatch_lcm::Imu>(p, n); break;
+    case 1: decode<holdwatch_lcm::FluidPressure>(p, n); break;
+    case 2: decode<holdwatch_lcm::DiagnosticArray>(p, n); break;
+    case 3: decode<holdwatch_lcm::Clock>(p, n); break;
+    case 4: decode<holdwatch_lcm::CargoState>(p, n); break;
+    case 5: decode<holdwatch_lcm::CargoForecast>(p, n); break;
+    case 6: decode<holdwatch_lcm::StabilityWarning>(p, n); break;
+    case 7: decode<holdwatch_lcm::StabilityAck>(p, n); break;
+    default: decode<holdwatch_lcm::Truth>(p, n); break;
+  }
+  return 0;
+}

@@ -10,8 +10,10 @@ function(holdwatch_project_target target)
   endif()
   if(HOLDWATCH_FUZZ)
     # Coverage for libFuzzer on every project target; fuzz_<name> executables add -fsanitize=fuzzer.
+    # The GCC builds hold the code to -Werror; clang's own extra diagnostics are shown here but
+    # do not stop the fuzz build.
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
-                           -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g)
+                           -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g -Wno-error)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

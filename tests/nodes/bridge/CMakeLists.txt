@@ -10,7 +10,7 @@ set(bridge_test_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(signalk_entry ${PROJECT_SOURCE_DIR}/.cache/signalk/node_modules/signalk-server/bin/signalk-server)
 
 add_executable(test_bridge nmea0183_test.cpp alert_sentences_test.cpp iec61162_450_test.cpp
-               alert_publisher_test.cpp)
+               alert_publisher_test.cpp stream_parsing_test.cpp)
 target_link_libraries(test_bridge PRIVATE holdwatch_bridge holdwatch_test_support GTest::gtest_main)
 target_compile_definitions(test_bridge PRIVATE HOLDWATCH_BRIDGE_TEST_DIR="${bridge_test_dir}")
 holdwatch_project_target(test_bridge)

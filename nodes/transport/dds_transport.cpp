@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "nodes/transport/dds_converters.hpp"
+#include "nodes/transport/dds_safe_pubsub.hpp"
 
 namespace holdwatch::nodes::transport {
 
@@ -141,7 +142,7 @@ struct DdsTransport::Impl {
   fdds::Topic* topicFor(const std::string& name) {
     auto it = topics.find(name);
     if (it != topics.end()) return it->second;
-    fdds::TypeSupport type(new typename PubSubTypeOf<W>::type());
+    fdds::TypeSupport type(new SafePubSubType<typename PubSubTypeOf<W>::type>());
     if (!participant->find_type(type.get_type_name())) {
       if (type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
         throw std::runtime_error("DDS: cannot register type " + type.get_type_name());

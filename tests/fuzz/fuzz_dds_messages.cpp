@@ -1,7 +1,8 @@
 // Fast DDS CDR deserialization of every holdwatch topic type, as a DataReader does it with the
-// fastddsgen TopicDataType, then the converter to the plain message. The first byte picks the
-// type; the rest is the serialized payload (encapsulation header first). A deserializer may
-// refuse the bytes (false); anything it throws would escape into the reader's listener.
+// fastddsgen TopicDataType (wrapped as the transport registers it, dds_safe_pubsub.hpp), then
+// the converter to the plain message. The first byte picks the type; the rest is the serialized
+// payload (encapsulation header first). A deserializer may refuse the bytes (false); anything it
+// threw would escape into the reader's listener.
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <holdwatchPubSubTypes.h>
 
@@ -11,6 +12,7 @@
 #include <stdexcept>
 
 #include "nodes/transport/dds_converters.hpp"
+#include "nodes/transport/dds_safe_pubsub.hpp"
 
 namespace {
 
@@ -22,7 +24,7 @@ void decode(const std::uint8_t* data, std::size_t size) {
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   if (size) std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
-  PubSub type;
+  tr::SafePubSubType<PubSub> type;
   T m;
   if (!type.deserialize(&payload, &m)) return;
   try {

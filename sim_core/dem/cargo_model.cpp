@@ -200,6 +200,7 @@ void CargoModel::build_cells() {
   particle_cell_.assign(n, 0);
   y_ref_.assign(n, 0);
   z_ref_.assign(n, 0);
+  r_ref_.assign(n, 0);
 
   // List capacity from the packing bound: disks of radius >= r_min whose centres lie within
   // r_i + r_max + skin of a disk cover at most the annulus area over pi r_min^2 (times 1/0.9069,
@@ -235,6 +236,26 @@ bool CargoModel::needs_rebuild() const {
   const double* __restrict z0 = z_ref_.data();
   // Blocks without an early exit vectorise; the answer is the same as a test per disk.
   constexpr std::size_t kBlock = 256;
+  if (radii_grown_) {
+    // A pair left out of the list was at least r_i + r_j + skin apart; it can touch only once
+    // the displacements and radius growths of both disks add up to the skin, so each disk may
+    // use half of it: rebuild when |displacement| + growth > skin / 2. Shrinking costs nothing.
+    const double* __restrict r = p_.radius.data();
+    const double* __restrict r0 = r_ref_.data();
+    const double half_skin = 0.5 * skin_;
+    for (std::size_t b = 0; b < n; b += kBlock) {
+      const std::size_t e = std::min(n, b + kBlock);
+      int moved = 0;
+      for (std::size_t i = b; i < e; ++i) {
+        const double dy = y[i] - y0[i];
+        const double dz = z[i] - z0[i];
+        const double room = half_skin - std::max(r[i] - r0[i], 0.0);
+        moved |= static_cast<int>(room < 0.0) | static_cast<int>(dy * dy + dz * dz > room * room);
+      }
+      if (moved) return true;
+    }
+    return false;
+  }
   for (std::size_t b = 0; b < n; b += kBlock) {
     const std::size_t e = std::min(n, b + kBlock);
     int moved = 0;
@@ -364,8 +385,10 @@ void CargoModel::rebuild_neighbours() {
 
   std::copy(p_.y.begin(), p_.y.end(), y_ref_.begin());
   std::copy(p_.z.begin(), p_.z.end(), z_ref_.begin());
+  std::copy(p_.radius.begin(), p_.radius.end(), r_ref_.begin());
   ++rebuilds_;
   force_rebuild_ = false;
+  radii_grown_ = false;
 }
 
 void CargoModel::stage_kinematics() {
@@ -426,7 +449,7 @@ void CargoModel::stage_body_forces() {
   } else {
     for (std::size_t i = 0; i < n; ++i) tq[i] = minus_alpha / inv_i[i];
   }
-  if (with_stress_) {
+  if (stress_now_) {
     std::fill(p_.stress_yy.begin(), p_.stress_yy.end(), 0.0);
     std::fill(p_.stress_yz.begin(), p_.stress_yz.end(), 0.0);
     std::fill(p_.stress_zy.begin(), p_.stress_zy.end(), 0.0);
@@ -464,6 +487,10 @@ void CargoModel::stage_pair_contacts() {
   const int* __restrict start = pair_start_.data();
   const int* __restrict pj = pair_j_.data();
   ContactHistory* __restrict hist = pair_hist_.data();
+  double* __restrict s_yy = p_.stress_yy.data();
+  double* __restrict s_yz = p_.stress_yz.data();
+  double* __restrict s_zy = p_.stress_zy.data();
+  double* __restrict s_zz = p_.stress_zz.data();
 
   // Pair constants of two disks with the radius and mass of disk 0 (every pair of a monodisperse
   // bed), computed once here with exactly the operations of the general case below, so that a
@@ -491,6 +518,15 @@ void CargoModel::stage_pair_contacts() {
     const double muri = kRolling ? mur[i] : 0.0;
     const bool i_like0 = ri == r0 && mi == m0;
     double fyi = 0, fzi = 0, ti = 0;
+    // Disk i's stress sums (only pairs with i < j wrote them so far) stay in registers over its
+    // list and are added in the same order as in memory, so the result is the same to the bit.
+    double syyi = 0, syzi = 0, szyi = 0, szzi = 0;
+    if constexpr (kStress) {
+      syyi = s_yy[i];
+      syzi = s_yz[i];
+      szyi = s_zy[i];
+      szzi = s_zz[i];
+    }
     const int end = start[i + 1];
     for (int k = start[i]; k < end; ++k) {
       const int j = pj[k];
@@ -580,14 +616,14 @@ void CargoModel::stage_pair_contacts() {
       }
       if constexpr (kStress) {
         // Compression positive: minus (force on the particle) x (branch vector).
-        p_.stress_yy[i] -= Fy * li * ny;
-        p_.stress_yz[i] -= Fy * li * nz;
-        p_.stress_zy[i] -= Fz * li * ny;
-        p_.stress_zz[i] -= Fz * li * nz;
-        p_.stress_yy[j] -= Fy * lj * ny;
-        p_.stress_yz[j] -= Fy * lj * nz;
-        p_.stress_zy[j] -= Fz * lj * ny;
-        p_.stress_zz[j] -= Fz * lj * nz;
+        syyi -= Fy * li * ny;
+        syzi -= Fy * li * nz;
+        szyi -= Fz * li * ny;
+        szzi -= Fz * li * nz;
+        s_yy[j] -= Fy * lj * ny;
+        s_yz[j] -= Fy * lj * nz;
+        s_zy[j] -= Fz * lj * ny;
+        s_zz[j] -= Fz * lj * nz;
       }
       ++active;
       if (overlap > max_overlap * two_rmin * kBelowOne) {
@@ -598,6 +634,12 @@ void CargoModel::stage_pair_contacts() {
     fy[i] += fyi;
     fz[i] += fzi;
     tq[i] += ti;
+    if constexpr (kStress) {
+      s_yy[i] = syyi;
+      s_yz[i] = syzi;
+      s_zy[i] = szyi;
+      s_zz[i] = szzi;
+    }
   }
   active_contacts_ = active;
   max_overlap_ = max_overlap;
@@ -731,6 +773,8 @@ void CargoModel::step() {
     body();
     s.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
   };
+  // Particle stress is summed only on the steps whose end the process reads it at.
+  stress_now_ = with_stress_ && (!process_ || steps_since_process_ + 1 >= process_interval_);
   run(StageId::kKinematics, [&] { stage_kinematics(); });
   run(StageId::kDrift, [&] { stage_drift(); });
   run(StageId::kNeighbours, [&] {
@@ -739,16 +783,16 @@ void CargoModel::step() {
   run(StageId::kBodyForces, [&] { stage_body_forces(); });
   run(StageId::kPairContacts, [&] {
     if (rolling_) {
-      with_stress_ ? stage_pair_contacts<true, true>() : stage_pair_contacts<true, false>();
+      stress_now_ ? stage_pair_contacts<true, true>() : stage_pair_contacts<true, false>();
     } else {
-      with_stress_ ? stage_pair_contacts<false, true>() : stage_pair_contacts<false, false>();
+      stress_now_ ? stage_pair_contacts<false, true>() : stage_pair_contacts<false, false>();
     }
   });
   run(StageId::kWallContacts, [&] {
     if (rolling_) {
-      with_stress_ ? stage_wall_contacts<true, true>() : stage_wall_contacts<true, false>();
+      stress_now_ ? stage_wall_contacts<true, true>() : stage_wall_contacts<true, false>();
     } else {
-      with_stress_ ? stage_wall_contacts<false, true>() : stage_wall_contacts<false, false>();
+      stress_now_ ? stage_wall_contacts<false, true>() : stage_wall_contacts<false, false>();
     }
   });
   run(StageId::kKick, [&] { stage_kick(); });
@@ -784,6 +828,7 @@ void CargoModel::settle() {
   settling_ = true;
   kinematics_ = HoldKinematics{};
   rebuild_neighbours();
+  stress_now_ = with_stress_;
   stage_body_forces();
   if (rolling_) {
     with_stress_ ? stage_pair_contacts<true, true>() : stage_pair_contacts<true, false>();
@@ -879,7 +924,7 @@ double CargoModel::contact_potential_energy() const {
   return energy;
 }
 
-void CargoModel::radii_changed() {
+void CargoModel::radii_adjusted() {
   const double r_max = *std::max_element(p_.radius.begin(), p_.radius.end());
   if (r_max > cell_radius_max_) {
     throw std::runtime_error("a particle radius grew to " + fmt(r_max) + " m, beyond the " +
@@ -894,6 +939,11 @@ void CargoModel::radii_changed() {
                              " s");
   }
   limits_ = limits;
+  radii_grown_ = true;
+}
+
+void CargoModel::radii_changed() {
+  radii_adjusted();
   force_rebuild_ = true;
 }
 

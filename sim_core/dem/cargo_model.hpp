@@ -41,6 +41,7 @@ struct ParticleArrays {
   std::vector<double> moisture;       ///< MC at fill, wet basis [-]
   /// Sum over contacts of (contact force x branch vector), compression positive [N m]:
   /// filled only when particle stress is requested (liquefaction). Components yy, yz, zy, zz.
+  /// With a process attached, only the steps at whose end the process runs fill them.
   std::vector<double> stress_yy, stress_yz, stress_zy, stress_zz;
 
   std::size_t size() const { return y.size(); }
@@ -80,7 +81,7 @@ class CargoModel;
 
 /// A per-particle process that runs as its own stage every few DEM steps (the liquefaction
 /// model). Its update must not allocate or do I/O; it may change radii and friction through
-/// CargoModel::mutable_particles() and must then call radii_changed().
+/// CargoModel::mutable_particles() and must then call radii_changed() (or radii_adjusted()).
 class ParticleProcess {
  public:
   virtual ~ParticleProcess() = default;
@@ -163,8 +164,13 @@ class CargoModel {
   /// Elastic energy stored in the contact springs [J] (for energy checks).
   double contact_potential_energy() const;
 
-  /// Notify a change of radii (liquefaction): re-checks the time step and forces a list rebuild.
+  /// Notify a change of radii: re-checks the time step and forces a list rebuild.
   void radii_changed();
+  /// Notify a change of radii without forcing a rebuild (liquefaction's small steps): re-checks
+  /// the time step; the lists are rebuilt once a disk's displacement plus its radius growth
+  /// since the last rebuild exceed half the skin. Same contacts, hence the same forces, as
+  /// radii_changed(), with fewer rebuilds.
+  void radii_adjusted();
 
   double time() const { return time_; }
   double dt() const { return dt_; }
@@ -180,7 +186,7 @@ class CargoModel {
   }
   /// Access for a ParticleProcess that changes per-particle properties which do not affect the
   /// neighbour lists (friction, rolling friction, inverse inertia): no list rebuild is forced.
-  /// A process that changes radii writes them here and then calls radii_changed().
+  /// A process that changes radii writes them here and then calls radii_adjusted().
   ParticleArrays& process_particles() { return p_; }
   double total_mass() const { return total_mass_; }
   long neighbour_rebuilds() const { return rebuilds_; }
@@ -213,6 +219,7 @@ class CargoModel {
   long step_count_ = 0;
   double total_mass_ = 0;
   bool with_stress_ = false;
+  bool stress_now_ = false;  ///< this step sums the particle stress
   bool rolling_ = false;
   bool external_kinematics_ = false;
   bool settling_ = false;
@@ -229,6 +236,8 @@ class CargoModel {
   double skin_ = 0;
   double cutoff_extra_ = 0;
   std::vector<double> y_ref_, z_ref_;  ///< positions at the last rebuild
+  std::vector<double> r_ref_;          ///< radii at the last rebuild
+  bool radii_grown_ = false;           ///< radii_adjusted() since the last rebuild
   std::vector<int> pair_start_, pair_j_;
   std::vector<ContactHistory> pair_hist_;
   std::vector<int> pair_start_old_, pair_j_old_;

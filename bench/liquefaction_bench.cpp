@@ -4,7 +4,8 @@
 //   BM_V4Step/every_step     DEM step with particle stress + liquefaction update every step
 //   BM_V4Step/every_10       the scene's interval (10 steps)
 // The counter "particle_steps_per_s" is particles x steps / s; the summary printed at the end
-// gives the extra cost of the liquefaction against the dry step (target <= 30 % every step).
+// gives the extra cost of the liquefaction against the dry step (target <= 30 % every step),
+// in wall time and in CPU time (the steadier figure on a shared machine).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -20,6 +21,10 @@ namespace {
 using namespace holdwatch;
 
 std::map<int, double>& seconds_per_step() {
+  static std::map<int, double> m;
+  return m;
+}
+std::map<int, double>& cpu_seconds_per_step() {
   static std::map<int, double> m;
   return m;
 }
@@ -58,6 +63,7 @@ class SideBySide : public benchmark::ConsoleReporter {
       const std::string name = r.benchmark_name();
       const int arg = std::stoi(name.substr(name.rfind('/') + 1));
       seconds_per_step()[arg] = r.GetAdjustedRealTime() / 1e3 / 100.0;  // ms per 100 steps
+      cpu_seconds_per_step()[arg] = r.GetAdjustedCPUTime() / 1e3 / 100.0;
     }
   }
 };
@@ -68,10 +74,12 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   SideBySide reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  auto& m = seconds_per_step();
-  if (m.count(0) && m.count(1) && m.count(10)) {
-    std::printf("\nV4 (256 disks): DEM step %.3g us; with liquefaction every step %.3g us (+%.1f %%); "
+  for (auto* which : {&seconds_per_step(), &cpu_seconds_per_step()}) {
+    auto& m = *which;
+    if (!(m.count(0) && m.count(1) && m.count(10))) continue;
+    std::printf("%sV4 (256 disks, %s): DEM step %.3g us; with liquefaction every step %.3g us (+%.1f %%); "
                 "every 10 steps %.3g us (+%.1f %%)\n",
+                which == &seconds_per_step() ? "\n" : "", which == &seconds_per_step() ? "wall" : "CPU",
                 m[0] * 1e6, m[1] * 1e6, 100.0 * (m[1] / m[0] - 1.0), m[10] * 1e6,
                 100.0 * (m[10] / m[0] - 1.0));
   }

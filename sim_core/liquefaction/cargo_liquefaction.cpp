@@ -60,11 +60,12 @@ CargoLiquefaction::CargoLiquefaction(const CargoLiquefactionDef& def, const dem:
   thickness_ = model.scene().thickness;
   total_mass_ = model.total_mass();
   radius_cap_ = kRadiusHeadroom * model.scene().particles.radius_max;
-  sin_peak_ = std::sin(def_.ubcsand.phi_peak);
-  cohesion_shift_ = def_.ubcsand.cohesion * std::cos(def_.ubcsand.phi_peak) / sin_peak_;
+  constants_ = ubcsand_constants(def_.ubcsand);
+  sin_peak_ = constants_.sin_peak;
+  cohesion_shift_ = constants_.cohesion_shift;
 
   for (auto* v : {&sigma_yy_, &sigma_zz_, &sigma_yz_, &dev_a_, &dev_b_, &mean_effective_,
-                  &stress_ratio_, &sin_phi_mob_, &plastic_shear_, &plastic_volumetric_, &dilative_,
+                  &stress_ratio_, &yield_ratio_, &deviator_change_, &sin_phi_mob_, &plastic_shear_, &plastic_volumetric_, &dilative_,
                   &excess_pore_pressure_, &loading_dilation_, &recoverable_dilation_,
                   &reversal_ratio_}) {
     v->assign(n, 0.0);
@@ -172,48 +173,77 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
     friction_stale_ = false;
   }
 
-  for (std::size_t i = 0; i < n; ++i) {
-    // 1-2. Particle stress from the contact sums, low-pass filtered.
-    const double r = p.radius[i];
-    const double inv_v = 1.0 / (area_factor * r * r * (1.0 + void_ratio_[i]));
-    const double raw_yy = p.stress_yy[i] * inv_v;
-    const double raw_zz = p.stress_zz[i] * inv_v;
-    const double raw_yz = 0.5 * (p.stress_yz[i] + p.stress_zy[i]) * inv_v;
-    const double syy = sigma_yy_[i] += weight * (raw_yy - sigma_yy_[i]);
-    const double szz = sigma_zz_[i] += weight * (raw_zz - sigma_zz_[i]);
-    const double syz = sigma_yz_[i] += weight * (raw_yz - sigma_yz_[i]);
-    // 3. Effective stress and stress ratio.
-    const double a = 0.5 * (syy - szz);
-    const double t = std::sqrt(a * a + syz * syz);
-    const double p_eff = 0.5 * (syy + szz) - excess_pore_pressure_[i];
-    const double eta = p_eff > 0 ? t / p_eff : 0.0;
-    const double da = a - dev_a_[i], db = syz - dev_b_[i];
-    dev_a_[i] = a;
-    dev_b_[i] = syz;
-    mean_effective_[i] = p_eff;
-    stress_ratio_[i] = eta;
-    if (!started_) {
-      // The settled fill is consolidated to its own stress ratio: the initial yield surface.
-      sin_phi_mob_[i] = std::min(eta * std::max(p_eff, up.min_mean_stress) /
-                                     (std::max(p_eff, up.min_mean_stress) + cohesion_shift_),
-                                 sin_peak_);
-      continue;
+  // Pass 1 over every particle, branch-free so that it vectorises: filtered stress, p', η, the
+  // yield ratio η_y and the length of the deviator change.
+  {
+    const double* __restrict radius = p.radius.data();
+    const double* __restrict s_yy = p.stress_yy.data();
+    const double* __restrict s_yz = p.stress_yz.data();
+    const double* __restrict s_zy = p.stress_zy.data();
+    const double* __restrict s_zz = p.stress_zz.data();
+    const double* __restrict e = void_ratio_.data();
+    const double* __restrict u_e = excess_pore_pressure_.data();
+    double* __restrict f_yy = sigma_yy_.data();
+    double* __restrict f_zz = sigma_zz_.data();
+    double* __restrict f_yz = sigma_yz_.data();
+    double* __restrict dev_a = dev_a_.data();
+    double* __restrict dev_b = dev_b_.data();
+    double* __restrict p_out = mean_effective_.data();
+    double* __restrict eta_out = stress_ratio_.data();
+    double* __restrict eta_y_out = yield_ratio_.data();
+    double* __restrict path_out = deviator_change_.data();
+    const double min_p = up.min_mean_stress, shift = cohesion_shift_;
+    for (std::size_t i = 0; i < n; ++i) {
+      // 1-2. Particle stress from the contact sums, low-pass filtered.
+      const double r = radius[i];
+      const double inv_v = 1.0 / (area_factor * r * r * (1.0 + e[i]));
+      const double raw_yy = s_yy[i] * inv_v;
+      const double raw_zz = s_zz[i] * inv_v;
+      const double raw_yz = 0.5 * (s_yz[i] + s_zy[i]) * inv_v;
+      const double syy = f_yy[i] += weight * (raw_yy - f_yy[i]);
+      const double szz = f_zz[i] += weight * (raw_zz - f_zz[i]);
+      const double syz = f_yz[i] += weight * (raw_yz - f_yz[i]);
+      // 3. Effective stress and stress ratio.
+      const double a = 0.5 * (syy - szz);
+      const double t = std::sqrt(a * a + syz * syz);
+      const double p_eff = 0.5 * (syy + szz) - u_e[i];
+      const double eta = p_eff > 0 ? t / p_eff : 0.0;
+      const double da = a - dev_a[i], db = syz - dev_b[i];
+      dev_a[i] = a;
+      dev_b[i] = syz;
+      p_out[i] = p_eff;
+      eta_out[i] = eta;
+      const double pf = std::max(p_eff, min_p);
+      eta_y_out[i] = eta * pf / (pf + shift);
+      path_out[i] = std::sqrt(da * da + db * db);
     }
+  }
+  if (!started_) {
+    // The settled fill is consolidated to its own stress ratio: the initial yield surface.
+    for (std::size_t i = 0; i < n; ++i) sin_phi_mob_[i] = std::min(yield_ratio_[i], sin_peak_);
+    started_ = true;
+    ++updates_;
+    return;
+  }
+
+  // Pass 2: the point model where it can change something.
+  for (std::size_t i = 0; i < n; ++i) {
     // 5. Skip a particle inside its yield surface: update() would leave its state unchanged.
-    const double pf = std::max(p_eff, up.min_mean_stress);
-    const double eta_yield = eta * pf / (pf + cohesion_shift_);
+    const double eta_yield = yield_ratio_[i];
     const double mob = sin_phi_mob_[i];
     const bool on_peak = eta_yield >= peak_test;
     if (!(eta_yield > mob || on_peak) && !(eta_yield < mob - tol)) continue;
 
+    const double p_eff = mean_effective_[i];
+    const double eta = stress_ratio_[i];
+    const double r = p.radius[i];
     // 4. Shear strain increment: used only on the peak envelope.
-    const double d_gamma =
-        on_peak ? std::sqrt(da * da + db * db) / elastic_shear_modulus(up, p_eff) : 0.0;
+    const double d_gamma = on_peak ? deviator_change_[i] / elastic_shear_modulus(up, p_eff) : 0.0;
     ParticleLiquefactionState s;
     gather(i, s);
     const double s_before = s.saturation;
     const double e_before = s.void_ratio;
-    liquefaction::update(up, {p_eff, eta}, d_gamma, s);
+    liquefaction::update(up, constants_, {p_eff, eta}, d_gamma, s);
     scatter(i, s);
     if (s.saturation != s_before) {
       // 7. Friction follows saturation; 6. the liquefied flag.
@@ -244,7 +274,7 @@ void CargoLiquefaction::apply_radii(dem::CargoModel& model) {
     p.radius[i] = r;
     p.inv_inertia[i] = 2.0 / (p.mass[i] * r * r);
   }
-  model.radii_changed();
+  model.radii_adjusted();
   ++radius_updates_;
 }
 

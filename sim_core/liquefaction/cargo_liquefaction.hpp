@@ -47,7 +47,8 @@
 //     (no list rebuild; a contact takes the weaker particle's value in the DEM). The radius follows the volume,
 //     r = r0 sqrt((1 + e)/(1 + e0)), at most 1.1 radius_max (the neighbour grid's headroom),
 //     with the disk's inverse inertia 2/(m r²) (mass is kept: water and solids stay). Radii are
-//     written, and radii_changed() called (which rebuilds the neighbour lists), only when some
+//     written, and radii_adjusted() called (the DEM rebuilds its lists once growth and motion
+//     use up the skin), only when some
 //     particle's target radius has moved by more than radius_tolerance r0 from the radius the
 //     DEM has, so that slow compaction does not force a list rebuild at every update.
 //
@@ -144,6 +145,7 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   double thickness_ = 1;
   double total_mass_ = 0;
   double radius_cap_ = 0;
+  UbcsandConstants constants_;
   double sin_peak_ = 0, cohesion_shift_ = 0;
   int tracked_ = 0;
   bool started_ = false;
@@ -154,6 +156,8 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   std::vector<double> sigma_yy_, sigma_zz_, sigma_yz_;
   std::vector<double> dev_a_, dev_b_;
   std::vector<double> mean_effective_, stress_ratio_;
+  // Scratch of one update: yield ratio η_y [-] and |Δ deviator| since the last update [Pa].
+  std::vector<double> yield_ratio_, deviator_change_;
   // UBCSAND state, one array per field of ParticleLiquefactionState.
   std::vector<double> sin_phi_mob_, plastic_shear_, plastic_volumetric_, dilative_;
   std::vector<double> void_ratio_, saturation_, excess_pore_pressure_;

@@ -20,6 +20,9 @@ constexpr double kMcFitEnd = 0.50;        // end of the exponential piece (floor
 
 constexpr double kSRampStart = 0.38;  // start of the ramp that replaces the step at S 0.48
 constexpr double kSPlateauStart = 0.48;
+// Below this S the exponential fit is far above the plateau (1.04 at S 0.7 against 0.8), so
+// min(fit, plateau) is the plateau exactly and the exponential need not be evaluated.
+constexpr double kSPlateauSafeEnd = 0.7;
 constexpr double kSFitEnd = 1.0;
 
 void reject_nan(double value, const char* what) {
@@ -57,6 +60,7 @@ double friction_from_saturation(double saturation) {
     // 0.9 at S 0.38 down to 0.8 at S 0.48; clamped so rounding never leaves [0.8, 0.9].
     return std::clamp(kDryFriction - (s - kSRampStart), kPlateauFriction, kDryFriction);
   }
+  if (s <= kSPlateauSafeEnd) return kPlateauFriction;
   return std::min(s_exponential(s), kPlateauFriction);
 }
 

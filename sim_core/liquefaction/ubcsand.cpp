@@ -35,10 +35,10 @@ bool finite_positive(double x) { return std::isfinite(x) && x > 0.0; }
 //   dλ     = C ∫ ds / (1 - a s)²               = C (s1 - s0) / ((1 - a s0)(1 - a s1))
 //   dε_v^p = C ∫ (sin φ_cv - s) ds / (1 - a s)² = sin φ_cv dλ - C I1,
 //   I1 = ∫ s ds / (1 - a s)² = (I0 - ln((1 - a s0)/(1 - a s1)) / a) / a.
-void harden(const UbcsandParams& params, double p, double s0, double s1, double k_number,
-            PlasticIncrement& increment) {
-  const double sin_peak = std::sin(params.phi_peak);
-  const double sin_cv = std::sin(params.phi_cv);
+void harden(const UbcsandParams& params, const UbcsandConstants& constants, double p, double s0,
+            double s1, double k_number, PlasticIncrement& increment) {
+  const double sin_peak = constants.sin_peak;
+  const double sin_cv = constants.sin_cv;
   const double a = params.r_f / sin_peak;
   const double c = std::pow(p / params.p_a, 1.0 - params.np) / (1.5 * k_number);
   const double u0 = 1.0 - a * s0;
@@ -53,6 +53,14 @@ void harden(const UbcsandParams& params, double p, double s0, double s1, double 
 }  // namespace
 
 UbcsandParams liquefaction_scene_params() { return UbcsandParams{}; }
+
+UbcsandConstants ubcsand_constants(const UbcsandParams& params) {
+  UbcsandConstants c;
+  c.sin_peak = std::sin(params.phi_peak);
+  c.sin_cv = std::sin(params.phi_cv);
+  c.cohesion_shift = params.cohesion * std::cos(params.phi_peak) / c.sin_peak;
+  return c;
+}
 
 UbcsandParams fraser_river_sand_params() {
   UbcsandParams p;
@@ -150,6 +158,8 @@ double plastic_modulus_number(const UbcsandParams& params,
     k *= (params.secondary_factor + params.reversal_factor * state.reversal_count) *
          densification_hard(params.n1_60) * params.fac_hard;
   }
+  // exp(-rate ε_dil) <= 1 (ε_dil >= 0): with fac_post = 1 the degradation is exactly 1.
+  if (params.fac_post >= 1.0) return k;
   const double degradation =
       std::max(std::exp(-kPostLiquefactionRate * state.dilative_strain), params.fac_post);
   return k * degradation;
@@ -157,15 +167,21 @@ double plastic_modulus_number(const UbcsandParams& params,
 
 PlasticIncrement update(const UbcsandParams& params, const StressPoint& stress,
                         double shear_strain_increment, ParticleLiquefactionState& state) {
+  return update(params, ubcsand_constants(params), stress, shear_strain_increment, state);
+}
+
+PlasticIncrement update(const UbcsandParams& params, const UbcsandConstants& constants,
+                        const StressPoint& stress, double shear_strain_increment,
+                        ParticleLiquefactionState& state) {
   require(std::isfinite(stress.mean_effective_stress) && std::isfinite(stress.stress_ratio) &&
               std::isfinite(shear_strain_increment),
           "ubcsand update: stress and shear strain increment must be finite");
   const double p = std::max(stress.mean_effective_stress, params.min_mean_stress);
   const double eta = std::max(stress.stress_ratio, 0.0);
-  const double sin_peak = std::sin(params.phi_peak);
-  const double sin_cv = std::sin(params.phi_cv);
+  const double sin_peak = constants.sin_peak;
+  const double sin_cv = constants.sin_cv;
   // Ratio that enters the yield function: t / (s + c' cot φ_p).
-  const double cohesion_shift = params.cohesion * std::cos(params.phi_peak) / sin_peak;
+  const double cohesion_shift = constants.cohesion_shift;
   const double eta_yield = eta * p / (p + cohesion_shift);
 
   // A caller that puts the stress exactly on the envelope gets the peak branch despite rounding.
@@ -180,8 +196,8 @@ PlasticIncrement update(const UbcsandParams& params, const StressPoint& stress,
     state.loading_direction = 1;
     const double target = std::min(eta_yield, sin_peak);
     if (target > state.sin_phi_mob) {
-      harden(params, p, state.sin_phi_mob, target, plastic_modulus_number(params, state),
-             increment);
+      harden(params, constants, p, state.sin_phi_mob, target,
+             plastic_modulus_number(params, state), increment);
       state.sin_phi_mob = target;
     }
     if (on_peak) {

@@ -158,12 +158,25 @@ struct PlasticIncrement {
   double volumetric = 0.0;  ///< plastic volumetric strain increment dε_v^p [-], + contraction
 };
 
+/// Values update() derives from the parameters alone (sines of the friction angles), so that a
+/// caller updating many points computes them once.
+struct UbcsandConstants {
+  double sin_peak = 0;        ///< sin φ_p [-]
+  double sin_cv = 0;          ///< sin φ_cv [-]
+  double cohesion_shift = 0;  ///< c' cot φ_p [Pa]
+};
+UbcsandConstants ubcsand_constants(const UbcsandParams& params);
+
 /// One liquefaction update of one point (see the design note): hardening, flow rule, reversal,
 /// then apply_compaction(). stress: the current effective stress; shear_strain_increment: the
 /// engineering shear strain increment over the update interval [-] (sign ignored; used only
 /// at the peak). Returns the plastic strain increments; the state is updated in place.
 PlasticIncrement update(const UbcsandParams& params, const StressPoint& stress,
                         double shear_strain_increment, ParticleLiquefactionState& state);
+/// The same with the constants of `params` precomputed (ubcsand_constants(params)).
+PlasticIncrement update(const UbcsandParams& params, const UbcsandConstants& constants,
+                        const StressPoint& stress, double shear_strain_increment,
+                        ParticleLiquefactionState& state);
 
 /// Saturation from compaction and undrained pore pressure (design note, item 6) for a plastic
 /// volumetric strain increment dε_v^p [-] at mean effective stress p' [Pa].

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sim_core/common/constants.hpp"
@@ -217,6 +220,111 @@ TEST(CargoLiquefaction, UpdateIntervalConvergesOnAQuasiStaticTilt) {
   EXPECT_LT(std::fabs(e10 - ref), std::fabs(e100 - ref) + 0.02 * ref)
       << "1: " << ref << " 10: " << e10 << " 100: " << e100;
   EXPECT_LT(std::fabs(e10 - ref), 0.25 * ref) << "1: " << ref << " 10: " << e10;
+}
+
+// Observes one DEM trajectory with several liquefaction processes of different update
+// intervals. Each writes its coupling (friction, radius) and this puts the DEM's values back,
+// so every process sees the same particle stress history and only the update interval differs.
+class IntervalObservers final : public dem::ParticleProcess {
+ public:
+  IntervalObservers(const CargoLiquefactionDef& def, const dem::CargoModel& model,
+                    const std::vector<int>& intervals) {
+    for (int k : intervals) {
+      CargoLiquefactionDef d = def;
+      d.update_interval_steps = k;
+      observers_.push_back(std::make_unique<CargoLiquefaction>(d, model));
+      intervals_.push_back(k);
+      counts_.push_back(0);
+    }
+  }
+  const char* name() const override { return "interval_observers"; }
+  std::unique_ptr<dem::ParticleProcess> clone() const override {
+    throw std::logic_error("IntervalObservers is not copied");
+  }
+  void update(dem::CargoModel& model, double elapsed) override {
+    dem::ParticleArrays& p = model.process_particles();
+    friction_ = p.friction;
+    rolling_ = p.rolling_friction;
+    radius_ = p.radius;
+    inv_inertia_ = p.inv_inertia;
+    for (std::size_t j = 0; j < observers_.size(); ++j) {
+      if (++counts_[j] < intervals_[j]) continue;
+      observers_[j]->update(model, counts_[j] * elapsed);
+      counts_[j] = 0;
+      p.friction = friction_;
+      p.rolling_friction = rolling_;
+      p.radius = radius_;
+      p.inv_inertia = inv_inertia_;
+    }
+  }
+  const CargoLiquefaction& observer(std::size_t j) const { return *observers_[j]; }
+
+ private:
+  std::vector<std::unique_ptr<CargoLiquefaction>> observers_;
+  std::vector<int> intervals_, counts_;
+  std::vector<double> friction_, rolling_, radius_, inv_inertia_;
+};
+
+TEST(CargoLiquefaction, UpdateIntervalConvergesOnTheRollingV4) {
+  // The rolling V4 for 3 s seen by processes updating every 1, 3, 10, 30 and 100 steps on the
+  // same trajectory: the particles' saturations differ from every-step updating less and less
+  // as the interval shrinks. (Coupled runs with different intervals follow different, chaotic
+  // trajectories: a change of 1e-9 in the filter time moves V4's mean saturation at 15 s by
+  // +-0.003, as much as going from k = 1 to k = 10; that is what the runs below bound.)
+  const std::vector<int> intervals = {1, 3, 10, 30, 100};
+  dem::CargoModel model(v4_scene());
+  auto observers = std::make_unique<IntervalObservers>(v4_liquefaction_def(), model, intervals);
+  const IntervalObservers& o = *observers;
+  model.attach_process(std::move(observers), 1);
+  model.advance(static_cast<long>(3.0 / model.dt()));
+  ASSERT_TRUE(model.observe().finite);
+  const CargoLiquefaction& ref = o.observer(0);
+  const double gain = ref.summary().mean_saturation - 0.5;
+  EXPECT_GT(gain, 0.003) << "the roll must compact the cargo";
+  std::vector<double> distance;  // mean over particles of |S(k) - S(1)|
+  for (std::size_t j = 0; j < intervals.size(); ++j) {
+    const CargoLiquefaction& l = o.observer(j);
+    EXPECT_TRUE(all_finite(l)) << "k = " << intervals[j];
+    double d = 0;
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      // Dilating disks on the peak envelope take in air (S falls a little below S0 = 0.5).
+      EXPECT_GT(l.saturation()[i], 0.4) << "k = " << intervals[j];
+      EXPECT_LE(l.saturation()[i], 1.0) << "k = " << intervals[j];
+      d += std::fabs(l.saturation()[i] - ref.saturation()[i]);
+    }
+    distance.push_back(d / static_cast<double>(l.size()));
+    RecordProperty("distance_k" + std::to_string(intervals[j]), std::to_string(distance.back()));
+  }
+  // Measured: 2.7e-4 (k 3), 6.1e-4 (10), 1.0e-3 (30), 2.0e-3 (100); the mean gain is 9e-3.
+  for (std::size_t j = 2; j < distance.size(); ++j) {
+    EXPECT_LT(distance[j - 1], distance[j]) << "k = " << intervals[j - 1] << " vs " << intervals[j];
+  }
+  EXPECT_GT(distance[1], 0.0);
+  EXPECT_LT(distance[1], 0.1 * gain);
+}
+
+TEST(CargoLiquefaction, CoupledRollingV4StaysBoundedForAnyUpdateInterval) {
+  // The coupled V4 (radius and friction feedback) over 4 s: every interval gives finite,
+  // bounded states and nearly the same compaction (measured gains 0.0135 at k 1, 0.0123 at 10,
+  // 0.0129 at 100: within the chaotic scatter of the trajectories).
+  const auto run = [](int interval) {
+    dem::CargoModel model(v4_scene());
+    CargoLiquefactionDef def = v4_liquefaction_def();
+    def.update_interval_steps = interval;
+    CargoLiquefaction& l = attach_liquefaction(model, def);
+    model.advance(static_cast<long>(4.0 / model.dt()));
+    EXPECT_TRUE(all_finite(l)) << "k = " << interval;
+    EXPECT_TRUE(model.observe().finite) << "k = " << interval;
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      EXPECT_GT(l.void_ratio()[i], 0.0);
+      EXPECT_LE(l.saturation()[i], 1.0);
+    }
+    return l.summary().mean_saturation - 0.5;
+  };
+  const double g1 = run(1), g10 = run(10), g100 = run(100);
+  EXPECT_GT(g1, 0.005);
+  EXPECT_NEAR(g10, g1, 0.25 * g1) << "k 1: " << g1 << " k 10: " << g10;
+  EXPECT_NEAR(g100, g1, 0.25 * g1) << "k 1: " << g1 << " k 100: " << g100;
 }
 
 TEST(CargoLiquefaction, CloneCopiesTheState) {

@@ -44,13 +44,16 @@
 //  7. Coupling (§2.5): friction μ = friction_from_saturation(S), μ_r =
 //     rolling_friction_from_saturation(S), written for every particle at the first update
 //     (replacing the fill's moisture-basis values) and then whenever a particle's S changes
-//     (no list rebuild; a contact takes the weaker particle's value in the DEM). The radius follows the volume,
-//     r = r0 sqrt((1 + e)/(1 + e0)), at most 1.1 radius_max (the neighbour grid's headroom),
-//     with the disk's inverse inertia 2/(m r²) (mass is kept: water and solids stay). Radii are
-//     written, and radii_adjusted() called (the DEM rebuilds its lists once growth and motion
-//     use up the skin), only when some
-//     particle's target radius has moved by more than radius_tolerance r0 from the radius the
-//     DEM has, so that slow compaction does not force a list rebuild at every update.
+//     (no list rebuild; a contact takes the weaker particle's value in the DEM). The radius
+//     follows the volume, r = r0 sqrt((1 + e)/(1 + e0)), at most 1.1 radius_max (the neighbour
+//     grid's headroom), with the disk's inverse inertia 2/(m r²) (mass is kept: water and
+//     solids stay). Radii are written, and radii_adjusted() called (the DEM rebuilds its lists
+//     only once growth plus motion use up half the skin), only when some particle's target
+//     radius has moved by more than radius_tolerance r0 from the radius the DEM has.
+//
+// Cost (docs/performance.md): one pass over all particles without branches (stress, filter,
+// p', η, η_y), then the point model only where it can change the state; the friction-angle
+// sines are computed once. Every optimisation keeps the states bit-identical.
 //
 // State is struct-of-arrays (one vector per field); update() does not allocate. A dry scene
 // never constructs this class: nothing is allocated and the DEM's process stage stays off.

@@ -270,7 +270,8 @@ TEST(CargoLiquefaction, UpdateIntervalConvergesOnTheRollingV4) {
   // same trajectory: the particles' saturations differ from every-step updating less and less
   // as the interval shrinks. (Coupled runs with different intervals follow different, chaotic
   // trajectories: a change of 1e-9 in the filter time moves V4's mean saturation at 15 s by
-  // +-0.003, as much as going from k = 1 to k = 10; that is what the runs below bound.)
+  // +-0.003 (sd of 6 runs), comparable to going from k = 1 to k = 10 (means 0.5755 and
+  // 0.5801); the coupled test below only bounds them.)
   const std::vector<int> intervals = {1, 3, 10, 30, 100};
   dem::CargoModel model(v4_scene());
   auto observers = std::make_unique<IntervalObservers>(v4_liquefaction_def(), model, intervals);

@@ -35,21 +35,32 @@ void BM_V4Step(benchmark::State& state) {
   const scene::Scene s = scene::load_scene(std::string(HOLDWATCH_SOURCE_DIR) +
                                            "/launch_configs/scenes/v4_roll_liquefaction.yaml");
   dem::CargoModel model(*s.cargo);
+  const liquefaction::CargoLiquefaction* liq = nullptr;
   if (interval > 0) {
     liquefaction::CargoLiquefactionDef def = *s.liquefaction;
     def.update_interval_steps = interval;
-    liquefaction::attach_liquefaction(model, def);
+    liq = &liquefaction::attach_liquefaction(model, def);
   }
   model.advance(2000);  // into the roll
+  const long rebuilds0 = model.neighbour_rebuilds();
+  const long radius_updates0 = liq ? liq->radius_updates() : 0;
   long steps = 0;
   for (auto _ : state) {
     model.advance(100);
     steps += 100;
   }
   const double n = static_cast<double>(model.particles().size());
+  const double per_1000 = 1000.0 / static_cast<double>(steps);
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["steps"] = static_cast<double>(steps);
+  // List rebuilds and radius writes per 1000 steps: radius changes cost DEM time too.
+  state.counters["rebuilds_per_1k"] =
+      static_cast<double>(model.neighbour_rebuilds() - rebuilds0) * per_1000;
+  if (liq) {
+    state.counters["radius_writes_per_1k"] =
+        static_cast<double>(liq->radius_updates() - radius_updates0) * per_1000;
+  }
   state.SetLabel(interval == 0 ? "dry" : "liquefaction every " + std::to_string(interval));
 }
 BENCHMARK(BM_V4Step)->Arg(0)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);

@@ -4,3 +4,8 @@ add_library(holdwatch_sim_core STATIC ${SIM_CORE_SOURCES})
 target_include_directories(holdwatch_sim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holdwatch_sim_core PUBLIC Eigen3::Eigen)
 holdwatch_project_target(holdwatch_sim_core)
+# The liquefaction update's first pass over the particles vectorises only when sqrt need not
+# set errno (its arguments are sums of squares) and the compiler may evaluate the guarded
+# division and comparisons unconditionally (no FP traps are enabled). Results are unchanged.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/liquefaction/cargo_liquefaction.cpp
+                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -58,7 +58,7 @@ void ParticleArrays::resize(std::size_t n, bool with_stress) {
                   &inv_inertia, &friction, &rolling_friction, &moisture}) {
     v->assign(n, 0.0);
   }
-  for (auto* v : {&stress_yy, &stress_yz, &stress_zy, &stress_zz}) v->assign(with_stress ? n : 0, 0.0);
+  for (auto* v : {&stress_yy, &stress_zz, &stress_yz}) v->assign(with_stress ? n : 0, 0.0);
 }
 
 CargoModel::CargoModel(const CargoSceneDef& scene, bool with_particle_stress)
@@ -451,9 +451,8 @@ void CargoModel::stage_body_forces() {
   }
   if (stress_now_) {
     std::fill(p_.stress_yy.begin(), p_.stress_yy.end(), 0.0);
-    std::fill(p_.stress_yz.begin(), p_.stress_yz.end(), 0.0);
-    std::fill(p_.stress_zy.begin(), p_.stress_zy.end(), 0.0);
     std::fill(p_.stress_zz.begin(), p_.stress_zz.end(), 0.0);
+    std::fill(p_.stress_yz.begin(), p_.stress_yz.end(), 0.0);
   }
 }
 
@@ -488,9 +487,8 @@ void CargoModel::stage_pair_contacts() {
   const int* __restrict pj = pair_j_.data();
   ContactHistory* __restrict hist = pair_hist_.data();
   double* __restrict s_yy = p_.stress_yy.data();
-  double* __restrict s_yz = p_.stress_yz.data();
-  double* __restrict s_zy = p_.stress_zy.data();
   double* __restrict s_zz = p_.stress_zz.data();
+  double* __restrict s_yz = p_.stress_yz.data();
 
   // Pair constants of two disks with the radius and mass of disk 0 (every pair of a monodisperse
   // bed), computed once here with exactly the operations of the general case below, so that a
@@ -519,13 +517,12 @@ void CargoModel::stage_pair_contacts() {
     const bool i_like0 = ri == r0 && mi == m0;
     double fyi = 0, fzi = 0, ti = 0;
     // Disk i's stress sums (only pairs with i < j wrote them so far) stay in registers over its
-    // list and are added in the same order as in memory, so the result is the same to the bit.
-    double syyi = 0, syzi = 0, szyi = 0, szzi = 0;
+    // list.
+    double syyi = 0, szzi = 0, syzi = 0;
     if constexpr (kStress) {
       syyi = s_yy[i];
-      syzi = s_yz[i];
-      szyi = s_zy[i];
       szzi = s_zz[i];
+      syzi = s_yz[i];
     }
     const int end = start[i + 1];
     for (int k = start[i]; k < end; ++k) {
@@ -615,15 +612,16 @@ void CargoModel::stage_pair_contacts() {
         tq[j] -= mr;
       }
       if constexpr (kStress) {
-        // Compression positive: minus (force on the particle) x (branch vector).
-        syyi -= Fy * li * ny;
-        syzi -= Fy * li * nz;
-        szyi -= Fz * li * ny;
-        szzi -= Fz * li * nz;
-        s_yy[j] -= Fy * lj * ny;
-        s_yz[j] -= Fy * lj * nz;
-        s_zy[j] -= Fz * lj * ny;
-        s_zz[j] -= Fz * lj * nz;
+        // Compression positive: minus (force on the particle) x (branch vector). Disk j feels -F
+        // at the branch vector -lj n: the same F x n, scaled by its own lever, so the tensor
+        // F x n (symmetric part) is formed once for both.
+        const double pyy = Fy * ny, pzz = Fz * nz, pyz = 0.5 * (Fy * nz + Fz * ny);
+        syyi -= li * pyy;
+        szzi -= li * pzz;
+        syzi -= li * pyz;
+        s_yy[j] -= lj * pyy;
+        s_zz[j] -= lj * pzz;
+        s_yz[j] -= lj * pyz;
       }
       ++active;
       if (overlap > max_overlap * two_rmin * kBelowOne) {
@@ -636,9 +634,8 @@ void CargoModel::stage_pair_contacts() {
     tq[i] += ti;
     if constexpr (kStress) {
       s_yy[i] = syyi;
-      s_yz[i] = syzi;
-      s_zy[i] = szyi;
       s_zz[i] = szzi;
+      s_yz[i] = syzi;
     }
   }
   active_contacts_ = active;
@@ -723,10 +720,9 @@ void CargoModel::stage_wall_contacts() {
       wall_fz -= Fz;
       wall_m += qy * (-Fz) - qz * (-Fy) - mr;
       if constexpr (kStress) {
-        p_.stress_yy[i] -= Fy * li * ny;
-        p_.stress_yz[i] -= Fy * li * nz;
-        p_.stress_zy[i] -= Fz * li * ny;
-        p_.stress_zz[i] -= Fz * li * nz;
+        p_.stress_yy[i] -= li * (Fy * ny);
+        p_.stress_zz[i] -= li * (Fz * nz);
+        p_.stress_yz[i] -= li * (0.5 * (Fy * nz + Fz * ny));
       }
       ++active;
       const double rel = overlap / (2.0 * ri);
@@ -809,7 +805,7 @@ void CargoModel::attach_process(std::unique_ptr<ParticleProcess> process, int in
   if (interval_steps < 1) throw std::invalid_argument("process interval must be >= 1 step");
   if (!with_stress_) {
     with_stress_ = true;
-    for (auto* v : {&p_.stress_yy, &p_.stress_yz, &p_.stress_zy, &p_.stress_zz}) v->assign(p_.size(), 0.0);
+    for (auto* v : {&p_.stress_yy, &p_.stress_zz, &p_.stress_yz}) v->assign(p_.size(), 0.0);
   }
   process_ = ProcessHandle(std::move(process));
   process_interval_ = interval_steps;

@@ -40,9 +40,11 @@ struct ParticleArrays {
   std::vector<double> rolling_friction;  ///< mu_r of this particle [-]
   std::vector<double> moisture;       ///< MC at fill, wet basis [-]
   /// Sum over contacts of (contact force x branch vector), compression positive [N m]:
-  /// filled only when particle stress is requested (liquefaction). Components yy, yz, zy, zz.
+  /// filled only when particle stress is requested (liquefaction). Components yy, zz and the
+  /// symmetric shear part (yz + zy)/2 (the antisymmetric part is the moment imbalance, which
+  /// the particle stress does not use, physics.md 2.1).
   /// With a process attached, only the steps at whose end the process runs fill them.
-  std::vector<double> stress_yy, stress_yz, stress_zy, stress_zz;
+  std::vector<double> stress_yy, stress_zz, stress_yz;
 
   std::size_t size() const { return y.size(); }
   void resize(std::size_t n, bool with_stress);

@@ -19,8 +19,57 @@ constexpr double kRadiusHeadroom = 1.1 * (1.0 - 1e-9);
 // ubcsand.cpp's tolerance for "on the peak envelope"; the skip test must match update().
 constexpr double kPeakRoundingTolerance = 1e-12;
 
+// A particle's friction is rewritten once its saturation has moved this far from the value the
+// friction was last computed at: the fit's steepest part (d ln mu / dS = -18.95) then lags by
+// at most 2e-5 of mu, and the exp is not evaluated at every update of a flowing particle.
+constexpr double kFrictionSaturationStep = 1e-6;
+
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
+}
+
+// Pass 1 of update() (design note, items 1-3), a function of its own so that the compiler
+// takes the arrays as unaliased (restrict on parameters) and vectorises the loop.
+void filter_stress_pass(std::size_t n, double weight, double area_factor, double min_p,
+                        double shift, const double* __restrict radius,
+                        const double* __restrict s_yy, const double* __restrict s_zz,
+                        const double* __restrict s_yz, const double* __restrict e,
+                        const double* __restrict u_e, double* __restrict f_yy,
+                        double* __restrict f_zz, double* __restrict f_yz,
+                        double* __restrict dev_a, double* __restrict dev_b,
+                        double* __restrict p_out, double* __restrict eta_out,
+                        double* __restrict eta_y_out, double* __restrict path_out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    // 1-2. Particle stress from the contact sums, low-pass filtered.
+    const double r = radius[i];
+    const double inv_v = 1.0 / (area_factor * r * r * (1.0 + e[i]));
+    const double syy = f_yy[i] += weight * (s_yy[i] * inv_v - f_yy[i]);
+    const double szz = f_zz[i] += weight * (s_zz[i] * inv_v - f_zz[i]);
+    const double syz = f_yz[i] += weight * (s_yz[i] * inv_v - f_yz[i]);
+    // 3. Effective stress and stress ratio (the division is not conditional: no branch).
+    const double a = 0.5 * (syy - szz);
+    const double t = std::sqrt(a * a + syz * syz);
+    const double p_eff = 0.5 * (syy + szz) - u_e[i];
+    const double eta = p_eff > 0 ? t / (p_eff > 0 ? p_eff : 1.0) : 0.0;
+    const double da = a - dev_a[i], db = syz - dev_b[i];
+    dev_a[i] = a;
+    dev_b[i] = syz;
+    p_out[i] = p_eff;
+    eta_out[i] = eta;
+    const double pf = std::max(p_eff, min_p);
+    eta_y_out[i] = eta * pf / (pf + shift);
+    path_out[i] = std::sqrt(da * da + db * db);
+  }
+}
+
+// Whether some particle's void ratio has left its radius window [lo, hi] or its DEM radius r
+// differs from the one last written (r_set): three comparisons a particle, no branch.
+bool radius_window_left(std::size_t n, const double* __restrict e, const double* __restrict lo,
+                        const double* __restrict hi, const double* __restrict r,
+                        const double* __restrict r_set) {
+  long out = 0;
+  for (std::size_t i = 0; i < n; ++i) out += (e[i] < lo[i]) | (e[i] > hi[i]) | (r[i] != r_set[i]);
+  return out != 0;
 }
 
 }  // namespace
@@ -75,7 +124,10 @@ CargoLiquefaction::CargoLiquefaction(const CargoLiquefactionDef& def, const dem:
   liquefied_.assign(n, 0);
   liquefied_at_.assign(n, -1.0);
   radius0_.assign(p.radius.begin(), p.radius.end());
-  radius_target_ = radius0_;
+  radius_applied_ = radius0_;
+  void_ratio_low_.resize(n);
+  void_ratio_high_.resize(n);
+  friction_saturation_.assign(n, 0.0);
   mass_.assign(p.mass.begin(), p.mass.end());
   const double e0 = void_ratio_from_porosity(def_.initial_porosity);
   void_ratio0_.assign(n, e0);
@@ -92,6 +144,7 @@ CargoLiquefaction::CargoLiquefaction(const CargoLiquefactionDef& def, const dem:
           std::to_string(def_.specific_gravity));
     }
     saturation_[i] = s;
+    set_radius_window(i);
     if (s >= def_.ubcsand.s_sat) {
       liquefied_[i] = 1;
       liquefied_at_[i] = model.time();
@@ -164,60 +217,23 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
       (!started_ || def_.stress_filter_time <= 0) ? 1.0 : -std::expm1(-elapsed / def_.stress_filter_time);
   const double area_factor = kPi * thickness_;
   const double now = model.time();
-  double worst_radius_error = 0;
   if (friction_stale_) {
     for (std::size_t i = 0; i < n; ++i) {
       p.friction[i] = friction_from_saturation(saturation_[i]);
       p.rolling_friction[i] = rolling_friction_from_saturation(saturation_[i]);
+      friction_saturation_[i] = saturation_[i];
     }
     friction_stale_ = false;
   }
 
   // Pass 1 over every particle, branch-free so that it vectorises: filtered stress, p', η, the
   // yield ratio η_y and the length of the deviator change.
-  {
-    const double* __restrict radius = p.radius.data();
-    const double* __restrict s_yy = p.stress_yy.data();
-    const double* __restrict s_yz = p.stress_yz.data();
-    const double* __restrict s_zy = p.stress_zy.data();
-    const double* __restrict s_zz = p.stress_zz.data();
-    const double* __restrict e = void_ratio_.data();
-    const double* __restrict u_e = excess_pore_pressure_.data();
-    double* __restrict f_yy = sigma_yy_.data();
-    double* __restrict f_zz = sigma_zz_.data();
-    double* __restrict f_yz = sigma_yz_.data();
-    double* __restrict dev_a = dev_a_.data();
-    double* __restrict dev_b = dev_b_.data();
-    double* __restrict p_out = mean_effective_.data();
-    double* __restrict eta_out = stress_ratio_.data();
-    double* __restrict eta_y_out = yield_ratio_.data();
-    double* __restrict path_out = deviator_change_.data();
-    const double min_p = up.min_mean_stress, shift = cohesion_shift_;
-    for (std::size_t i = 0; i < n; ++i) {
-      // 1-2. Particle stress from the contact sums, low-pass filtered.
-      const double r = radius[i];
-      const double inv_v = 1.0 / (area_factor * r * r * (1.0 + e[i]));
-      const double raw_yy = s_yy[i] * inv_v;
-      const double raw_zz = s_zz[i] * inv_v;
-      const double raw_yz = 0.5 * (s_yz[i] + s_zy[i]) * inv_v;
-      const double syy = f_yy[i] += weight * (raw_yy - f_yy[i]);
-      const double szz = f_zz[i] += weight * (raw_zz - f_zz[i]);
-      const double syz = f_yz[i] += weight * (raw_yz - f_yz[i]);
-      // 3. Effective stress and stress ratio.
-      const double a = 0.5 * (syy - szz);
-      const double t = std::sqrt(a * a + syz * syz);
-      const double p_eff = 0.5 * (syy + szz) - u_e[i];
-      const double eta = p_eff > 0 ? t / p_eff : 0.0;
-      const double da = a - dev_a[i], db = syz - dev_b[i];
-      dev_a[i] = a;
-      dev_b[i] = syz;
-      p_out[i] = p_eff;
-      eta_out[i] = eta;
-      const double pf = std::max(p_eff, min_p);
-      eta_y_out[i] = eta * pf / (pf + shift);
-      path_out[i] = std::sqrt(da * da + db * db);
-    }
-  }
+  filter_stress_pass(n, weight, area_factor, up.min_mean_stress, cohesion_shift_, p.radius.data(),
+                     p.stress_yy.data(), p.stress_zz.data(), p.stress_yz.data(),
+                     void_ratio_.data(), excess_pore_pressure_.data(), sigma_yy_.data(),
+                     sigma_zz_.data(), sigma_yz_.data(), dev_a_.data(), dev_b_.data(),
+                     mean_effective_.data(), stress_ratio_.data(), yield_ratio_.data(),
+                     deviator_change_.data());
   if (!started_) {
     // The settled fill is consolidated to its own stress ratio: the initial yield surface.
     for (std::size_t i = 0; i < n; ++i) sin_phi_mob_[i] = std::min(yield_ratio_[i], sin_peak_);
@@ -227,6 +243,7 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
   }
 
   // Pass 2: the point model where it can change something.
+  const double dilatancy = sin_peak_ - constants_.sin_cv;  // dilation per unit flow at the peak
   for (std::size_t i = 0; i < n; ++i) {
     // 5. Skip a particle inside its yield surface: update() would leave its state unchanged.
     const double eta_yield = yield_ratio_[i];
@@ -235,44 +252,76 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
     if (!(eta_yield > mob || on_peak) && !(eta_yield < mob - tol)) continue;
 
     const double p_eff = mean_effective_[i];
-    const double eta = stress_ratio_[i];
-    const double r = p.radius[i];
-    // 4. Shear strain increment: used only on the peak envelope.
-    const double d_gamma = on_peak ? deviator_change_[i] / elastic_shear_modulus(up, p_eff) : 0.0;
-    ParticleLiquefactionState s;
-    gather(i, s);
-    const double s_before = s.saturation;
-    const double e_before = s.void_ratio;
-    liquefaction::update(up, constants_, {p_eff, eta}, d_gamma, s);
-    scatter(i, s);
-    if (s.saturation != s_before) {
-      // 7. Friction follows saturation; 6. the liquefied flag.
-      p.friction[i] = friction_from_saturation(s.saturation);
-      p.rolling_friction[i] = rolling_friction_from_saturation(s.saturation);
-      if (s.saturation >= s_sat && !liquefied_[i]) {
-        liquefied_[i] = 1;
-        liquefied_at_[i] = now;
+    if (on_peak && mob >= sin_peak_ && loading_direction_[i] == 1) {
+      // Steady flow on the peak envelope (most particles of a rolling cargo at most updates):
+      // update()'s peak branch when the surface is already at the peak (no hardening) and the
+      // load does not reverse, on the arrays. 4. The strain is the elastic shear strain of
+      // the deviator change.
+      const double flow = deviator_change_[i] / elastic_shear_modulus(up, p_eff);
+      const double dilation = dilatancy * flow;
+      plastic_shear_[i] += flow;
+      plastic_volumetric_[i] -= dilation;
+      if (dilation > 0.0) {
+        dilative_[i] += dilation;
+        loading_dilation_[i] += dilation;
+        apply_dilation(up, dilation, p_eff, saturation_[i], void_ratio_[i],
+                       excess_pore_pressure_[i]);
       }
+    } else {
+      const double d_gamma =
+          on_peak ? deviator_change_[i] / elastic_shear_modulus(up, p_eff) : 0.0;
+      ParticleLiquefactionState s;
+      gather(i, s);
+      liquefaction::update(up, constants_, {p_eff, stress_ratio_[i]}, d_gamma, s);
+      scatter(i, s);
     }
-    if (s.void_ratio != e_before) {
-      const double target =
-          std::min(radius0_[i] * radius_scale(s.void_ratio, void_ratio0_[i]), radius_cap_);
-      radius_target_[i] = target;
-      worst_radius_error = std::max(worst_radius_error, std::fabs(target - r) / radius0_[i]);
+    // 6. The liquefied flag; 7. friction follows saturation.
+    const double sat = saturation_[i];
+    if (sat >= s_sat && !liquefied_[i]) {
+      liquefied_[i] = 1;
+      liquefied_at_[i] = now;
+    }
+    if (std::fabs(sat - friction_saturation_[i]) > kFrictionSaturationStep) {
+      p.friction[i] = friction_from_saturation(sat);
+      p.rolling_friction[i] = rolling_friction_from_saturation(sat);
+      friction_saturation_[i] = sat;
     }
   }
   started_ = true;
   ++updates_;
-  if (worst_radius_error > def_.radius_tolerance) apply_radii(model);
+
+  // 7. Radii: a particle's target radius has left the tolerance around the DEM's radius once
+  // its void ratio leaves the window set when that radius was written (no sqrt or division
+  // per particle); a radius changed from outside is caught too.
+  if (radius_window_left(n, void_ratio_.data(), void_ratio_low_.data(), void_ratio_high_.data(),
+                         p.radius.data(), radius_applied_.data())) {
+    apply_radii(model);
+  }
+}
+
+void CargoLiquefaction::set_radius_window(std::size_t i) {
+  // r_target = min(r0 sqrt((1 + e)/(1 + e0)), cap) moves more than radius_tolerance r0 from
+  // the radius r it was written at exactly when e leaves
+  // ((r -/+ tol r0)^2 (1 + e0)/r0^2 - 1); the cap closes the upper side once r + tol r0 >= cap.
+  const double r = radius_applied_[i], r0 = radius0_[i];
+  const double band = def_.radius_tolerance * r0;
+  const double q = (1.0 + void_ratio0_[i]) / (r0 * r0);
+  const double below = r - band;
+  void_ratio_low_[i] = below > 0.0 ? below * below * q - 1.0 : -std::numeric_limits<double>::infinity();
+  void_ratio_high_[i] = r + band < radius_cap_ ? (r + band) * (r + band) * q - 1.0
+                                               : std::numeric_limits<double>::infinity();
 }
 
 void CargoLiquefaction::apply_radii(dem::CargoModel& model) {
   dem::ParticleArrays& p = model.process_particles();
   const std::size_t n = saturation_.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const double r = radius_target_[i];
+    const double r =
+        std::min(radius0_[i] * radius_scale(void_ratio_[i], void_ratio0_[i]), radius_cap_);
     p.radius[i] = r;
     p.inv_inertia[i] = 2.0 / (p.mass[i] * r * r);
+    radius_applied_[i] = r;
+    set_radius_window(i);
   }
   model.radii_adjusted();
   ++radius_updates_;

@@ -143,6 +143,7 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   void gather(std::size_t i, ParticleLiquefactionState& s) const;
   void scatter(std::size_t i, const ParticleLiquefactionState& s);
   void apply_radii(dem::CargoModel& model);
+  void set_radius_window(std::size_t i);
 
   CargoLiquefactionDef def_;
   double thickness_ = 1;
@@ -167,7 +168,11 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   std::vector<double> loading_dilation_, recoverable_dilation_, reversal_ratio_;
   std::vector<std::int32_t> reversal_count_, loading_direction_;
   // Coupling.
-  std::vector<double> radius0_, void_ratio0_, radius_target_;
+  std::vector<double> radius0_, void_ratio0_;
+  // The radius last written to the DEM [m] and the void ratios between which the target
+  // radius stays within radius_tolerance of it [-].
+  std::vector<double> radius_applied_, void_ratio_low_, void_ratio_high_;
+  std::vector<double> friction_saturation_;  ///< S at which the friction was last written [-]
   std::vector<std::uint8_t> liquefied_;
   std::vector<double> liquefied_at_;
   std::vector<double> mass_;

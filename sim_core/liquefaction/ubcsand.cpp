@@ -11,10 +11,6 @@ namespace {
 
 constexpr double kDegree = kPi / 180.0;
 
-// Undrained dilation can pull the pore water down to about absolute zero pressure before it
-// cavitates: a gauge excess pore pressure of -p_atm.
-constexpr double kCavitationExcessPressure = -kAtmosphericPressure;
-
 // Solids-only guard for a dry particle compacting: the void ratio never reaches zero.
 constexpr double kMinVoidRatio = 1e-6;
 
@@ -40,7 +36,7 @@ void harden(const UbcsandParams& params, const UbcsandConstants& constants, doub
   const double sin_peak = constants.sin_peak;
   const double sin_cv = constants.sin_cv;
   const double a = params.r_f / sin_peak;
-  const double c = std::pow(p / params.p_a, 1.0 - params.np) / (1.5 * k_number);
+  const double c = pressure_power(p / params.p_a, 1.0 - params.np) / (1.5 * k_number);
   const double u0 = 1.0 - a * s0;
   const double u1 = 1.0 - a * s1;
   const double ds = s1 - s0;
@@ -137,16 +133,6 @@ ParticleLiquefactionState make_particle_state(double void_ratio, double saturati
   state.saturation = saturation;
   state.sin_phi_mob = initial_stress_ratio;
   return state;
-}
-
-double elastic_bulk_modulus(const UbcsandParams& params, double mean_effective_stress) {
-  const double p = std::max(mean_effective_stress, params.min_mean_stress);
-  return params.k_b_e * params.p_a * std::pow(p / params.p_a, params.me);
-}
-
-double elastic_shear_modulus(const UbcsandParams& params, double mean_effective_stress) {
-  const double p = std::max(mean_effective_stress, params.min_mean_stress);
-  return params.k_g_e * params.p_a * std::pow(p / params.p_a, params.ne);
 }
 
 double densification_hard(double n1_60) { return std::min(1.0, std::max(0.5, 0.1 * n1_60)); }
@@ -261,26 +247,8 @@ void apply_compaction(const UbcsandParams& params, double plastic_volumetric_str
       state.excess_pore_pressure += std::min(du, available);
     }
   } else if (plastic_volumetric_strain < 0.0) {
-    double remaining = -plastic_volumetric_strain;
-    if (state.saturation >= params.s_sat) {
-      // Undrained dilation pulls the water into tension until it would cavitate.
-      const double k = elastic_bulk_modulus(params, mean_effective_stress);
-      const double headroom = state.excess_pore_pressure - kCavitationExcessPressure;
-      if (k * remaining <= headroom) {
-        state.excess_pore_pressure -= k * remaining;
-        remaining = 0.0;
-      } else {
-        remaining -= headroom / k;
-      }
-    }
-    if (remaining > 0.0) {
-      // The pores open: air (or vapour) enters, S falls, and the tension is released.
-      const double e = state.void_ratio;
-      const double e_new = e + (1.0 + e) * remaining;
-      state.saturation *= e / e_new;
-      state.void_ratio = e_new;
-      state.excess_pore_pressure = 0.0;
-    }
+    apply_dilation(params, -plastic_volumetric_strain, mean_effective_stress, state.saturation,
+                   state.void_ratio, state.excess_pore_pressure);
   }
 }
 

@@ -60,10 +60,13 @@
 // std::invalid_argument only for non-finite input (a NaN stress is an upstream bug).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
+#include "sim_core/common/constants.hpp"
 #include "sim_core/liquefaction/soil_water.hpp"
 
 namespace holdwatch::liquefaction {
@@ -183,11 +186,55 @@ PlasticIncrement update(const UbcsandParams& params, const UbcsandConstants& con
 void apply_compaction(const UbcsandParams& params, double plastic_volumetric_strain,
                       double mean_effective_stress, ParticleLiquefactionState& state);
 
+/// x^exponent of the moduli's and the hardening law's power laws: the exponents 0.5, 1 and 0
+/// (every scene's) through sqrt, x and 1, which cost a fraction of a pow; pow otherwise.
+inline double pressure_power(double x, double exponent) {
+  if (exponent == 0.5) return std::sqrt(x);
+  if (exponent == 1.0) return x;
+  if (exponent == 0.0) return 1.0;
+  return std::pow(x, exponent);
+}
+
 /// Elastic bulk modulus K_B = k_B^e P_A (p'/P_A)^me [Pa], p' floored at min_mean_stress.
-double elastic_bulk_modulus(const UbcsandParams& params, double mean_effective_stress);
+inline double elastic_bulk_modulus(const UbcsandParams& params, double mean_effective_stress) {
+  const double p = std::max(mean_effective_stress, params.min_mean_stress);
+  return params.k_b_e * params.p_a * pressure_power(p / params.p_a, params.me);
+}
 
 /// Elastic shear modulus G = k_G^e P_A (p'/P_A)^ne [Pa], p' floored at min_mean_stress.
-double elastic_shear_modulus(const UbcsandParams& params, double mean_effective_stress);
+inline double elastic_shear_modulus(const UbcsandParams& params, double mean_effective_stress) {
+  const double p = std::max(mean_effective_stress, params.min_mean_stress);
+  return params.k_g_e * params.p_a * pressure_power(p / params.p_a, params.ne);
+}
+
+/// The dilative half of apply_compaction() (dε_v^p = -dilation < 0) on the three fields it
+/// changes, for callers that keep the state as separate arrays.
+inline void apply_dilation(const UbcsandParams& params, double dilation,
+                           double mean_effective_stress, double& saturation, double& void_ratio,
+                           double& excess_pore_pressure) {
+  // Undrained dilation can pull the pore water down to about absolute zero pressure before it
+  // cavitates: a gauge excess pore pressure of -p_atm.
+  constexpr double kCavitationExcessPressure = -kAtmosphericPressure;
+  double remaining = dilation;
+  if (saturation >= params.s_sat) {
+    // Undrained dilation pulls the water into tension until it would cavitate.
+    const double k = elastic_bulk_modulus(params, mean_effective_stress);
+    const double headroom = excess_pore_pressure - kCavitationExcessPressure;
+    if (k * remaining <= headroom) {
+      excess_pore_pressure -= k * remaining;
+      return;
+    }
+    remaining -= headroom / k;
+  }
+  if (remaining > 0.0) {
+    // The pores open: air (or vapour) enters, S falls, and the tension is released.
+    const double e = void_ratio;
+    const double e_new = e + (1.0 + e) * remaining;
+    saturation *= e / e_new;
+    void_ratio = e_new;
+    excess_pore_pressure = 0.0;
+  }
+}
 
 /// hard = min(1, max(0.5, 0.1 (N1)60)) [-].
 double densification_hard(double n1_60);

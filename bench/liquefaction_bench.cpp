@@ -5,7 +5,9 @@
 //   BM_V4Step/every_10       the scene's interval (10 steps)
 // The counter "particle_steps_per_s" is particles x steps / s; the summary printed at the end
 // gives the extra cost of the liquefaction against the dry step (target <= 30 % every step),
-// in wall time and in CPU time (the steadier figure on a shared machine).
+// in wall time and in CPU time (the steadier figure on a shared machine), each from the
+// fastest repetition: run with --benchmark_repetitions=N --benchmark_enable_random_interleaving
+// on a loaded machine.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -29,12 +31,13 @@ std::map<int, double>& cpu_seconds_per_step() {
   return m;
 }
 
-// interval 0: dry.
+// interval 0: dry; -1: dry with the particle stress summed every step (no process), the
+// DEM's share of the liquefaction's cost.
 void BM_V4Step(benchmark::State& state) {
   const int interval = static_cast<int>(state.range(0));
   const scene::Scene s = scene::load_scene(std::string(HOLDWATCH_SOURCE_DIR) +
                                            "/launch_configs/scenes/v4_roll_liquefaction.yaml");
-  dem::CargoModel model(*s.cargo);
+  dem::CargoModel model(*s.cargo, interval < 0);
   const liquefaction::CargoLiquefaction* liq = nullptr;
   if (interval > 0) {
     liquefaction::CargoLiquefactionDef def = *s.liquefaction;
@@ -61,9 +64,16 @@ void BM_V4Step(benchmark::State& state) {
     state.counters["radius_writes_per_1k"] =
         static_cast<double>(liq->radius_updates() - radius_updates0) * per_1000;
   }
-  state.SetLabel(interval == 0 ? "dry" : "liquefaction every " + std::to_string(interval));
+  state.SetLabel(interval == 0  ? "dry"
+                 : interval < 0 ? "dry, particle stress every step"
+                                : "liquefaction every " + std::to_string(interval));
 }
-BENCHMARK(BM_V4Step)->Arg(0)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_V4Step)->Arg(0)->Arg(-1)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void keep_min(std::map<int, double>& m, int key, double value) {
+  auto it = m.find(key);
+  if (it == m.end() || value < it->second) m[key] = value;
+}
 
 class SideBySide : public benchmark::ConsoleReporter {
  public:
@@ -73,8 +83,9 @@ class SideBySide : public benchmark::ConsoleReporter {
       if (r.run_type != Run::RT_Iteration) continue;
       const std::string name = r.benchmark_name();
       const int arg = std::stoi(name.substr(name.rfind('/') + 1));
-      seconds_per_step()[arg] = r.GetAdjustedRealTime() / 1e3 / 100.0;  // ms per 100 steps
-      cpu_seconds_per_step()[arg] = r.GetAdjustedCPUTime() / 1e3 / 100.0;
+      // The fastest repetition (ms per 100 steps): on a shared machine the others carry load.
+      keep_min(seconds_per_step(), arg, r.GetAdjustedRealTime() / 1e3 / 100.0);
+      keep_min(cpu_seconds_per_step(), arg, r.GetAdjustedCPUTime() / 1e3 / 100.0);
     }
   }
 };
@@ -93,6 +104,10 @@ int main(int argc, char** argv) {
                 which == &seconds_per_step() ? "\n" : "", which == &seconds_per_step() ? "wall" : "CPU",
                 m[0] * 1e6, m[1] * 1e6, 100.0 * (m[1] / m[0] - 1.0), m[10] * 1e6,
                 100.0 * (m[10] / m[0] - 1.0));
+    if (m.count(-1)) {
+      std::printf("  of which particle stress every step (DEM): %.3g us (+%.1f %%)\n", m[-1] * 1e6,
+                  100.0 * (m[-1] / m[0] - 1.0));
+    }
   }
   benchmark::Shutdown();
   return 0;

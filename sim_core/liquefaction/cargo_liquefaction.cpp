@@ -29,7 +29,9 @@ void require(bool ok, const std::string& message) {
 }
 
 // Pass 1 of update() (design note, items 1-3), a function of its own so that the compiler
-// takes the arrays as unaliased (restrict on parameters) and vectorises the loop.
+// takes the arrays as unaliased (restrict on parameters) and vectorises the loop. Without
+// cohesion η_y = η p/(p + 0) is η itself, without the division.
+template <bool kCohesion>
 void filter_stress_pass(std::size_t n, double weight, double area_factor, double min_p,
                         double shift, const double* __restrict radius,
                         const double* __restrict s_yy, const double* __restrict s_zz,
@@ -56,8 +58,12 @@ void filter_stress_pass(std::size_t n, double weight, double area_factor, double
     dev_b[i] = syz;
     p_out[i] = p_eff;
     eta_out[i] = eta;
-    const double pf = std::max(p_eff, min_p);
-    eta_y_out[i] = eta * pf / (pf + shift);
+    if constexpr (kCohesion) {
+      const double pf = std::max(p_eff, min_p);
+      eta_y_out[i] = eta * pf / (pf + shift);
+    } else {
+      eta_y_out[i] = eta;
+    }
     path_out[i] = std::sqrt(da * da + db * db);
   }
 }
@@ -228,12 +234,12 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
 
   // Pass 1 over every particle, branch-free so that it vectorises: filtered stress, p', η, the
   // yield ratio η_y and the length of the deviator change.
-  filter_stress_pass(n, weight, area_factor, up.min_mean_stress, cohesion_shift_, p.radius.data(),
-                     p.stress_yy.data(), p.stress_zz.data(), p.stress_yz.data(),
-                     void_ratio_.data(), excess_pore_pressure_.data(), sigma_yy_.data(),
-                     sigma_zz_.data(), sigma_yz_.data(), dev_a_.data(), dev_b_.data(),
-                     mean_effective_.data(), stress_ratio_.data(), yield_ratio_.data(),
-                     deviator_change_.data());
+  (cohesion_shift_ != 0 ? filter_stress_pass<true> : filter_stress_pass<false>)(
+      n, weight, area_factor, up.min_mean_stress, cohesion_shift_, p.radius.data(),
+      p.stress_yy.data(), p.stress_zz.data(), p.stress_yz.data(), void_ratio_.data(),
+      excess_pore_pressure_.data(), sigma_yy_.data(), sigma_zz_.data(), sigma_yz_.data(),
+      dev_a_.data(), dev_b_.data(), mean_effective_.data(), stress_ratio_.data(),
+      yield_ratio_.data(), deviator_change_.data());
   if (!started_) {
     // The settled fill is consolidated to its own stress ratio: the initial yield surface.
     for (std::size_t i = 0; i < n; ++i) sin_phi_mob_[i] = std::min(yield_ratio_[i], sin_peak_);

@@ -4,9 +4,9 @@
 //
 // Design note, one update (after the DEM step's kick, `elapsed` seconds since the last one):
 //  1. Particle stress (§2.1). The DEM leaves the contact sums Σ -f⊗l of the step [N m] in
-//     stress_yy/yz/zy/zz. σ = sum / V_p with V_p = π r² t (1 + e) = π r² t / (1 - n), the
-//     shear part symmetrised ((yz + zy)/2). The moment-imbalance term of §2.1 is antisymmetric
-//     and drops out of the symmetric part; the spin kinetic energy term 2K_s/(3V_p) is below
+//     stress_yy/zz/yz, the shear part already symmetrised ((yz + zy)/2). σ = sum / V_p with
+//     V_p = π r² t (1 + e) = π r² t / (1 - n). The moment-imbalance term of §2.1 is
+//     antisymmetric and drops out of the symmetric part; the spin kinetic energy term 2K_s/(3V_p) is below
 //     1e-4 of the contact stress in these scenes (a disk spinning at 1 rad/s: ~0.03 Pa against
 //     ~1 kPa) and is left out.
 //  2. Smoothing in time. A single step's particle stress jumps with every contact that opens or
@@ -34,7 +34,10 @@
 //  5. UBCSAND update, compaction, saturation and excess pore pressure: ubcsand::update and
 //     apply_compaction (design note of ubcsand.hpp). A particle whose η_y lies inside its yield
 //     surface (within reversal_tolerance below sin φ_mob) is skipped: update() would not change
-//     its state (exactly the same branch test, so skipping is not an approximation).
+//     its state (exactly the same branch test, so skipping is not an approximation). A particle
+//     in steady flow on the peak envelope (surface at the peak, still loading) takes update()'s
+//     peak branch written on the arrays: flow dγ, dilation (sin φ_p - sin φ_cv) dγ and
+//     apply_dilation(), the same equations without gathering the state.
 //  6. Liquefied: a particle is liquefied from the update at which S first reaches S_sat
 //     (§2.3), and stays so: in V4 a few liquefied disks on the peak envelope dilate past the
 //     undrained (cavitation) headroom, so that S falls a little below S_sat again; the flag is
@@ -43,17 +46,19 @@
 //     water pressure u = -ρ_w g ψ(S) (van Genuchten, §2.4) + u_e, computed when asked.
 //  7. Coupling (§2.5): friction μ = friction_from_saturation(S), μ_r =
 //     rolling_friction_from_saturation(S), written for every particle at the first update
-//     (replacing the fill's moisture-basis values) and then whenever a particle's S changes
+//     (replacing the fill's moisture-basis values) and then whenever a particle's S has moved
+//     more than 1e-6 from the S they were computed at (μ lags by at most 2e-5 of itself)
 //     (no list rebuild; a contact takes the weaker particle's value in the DEM). The radius
 //     follows the volume, r = r0 sqrt((1 + e)/(1 + e0)), at most 1.1 radius_max (the neighbour
 //     grid's headroom), with the disk's inverse inertia 2/(m r²) (mass is kept: water and
 //     solids stay). Radii are written, and radii_adjusted() called (the DEM rebuilds its lists
 //     only once growth plus motion use up half the skin), only when some particle's target
-//     radius has moved by more than radius_tolerance r0 from the radius the DEM has.
+//     radius has moved by more than radius_tolerance r0 from the radius the DEM has: tested as
+//     the void ratio leaving a window computed when the radius was written.
 //
-// Cost (docs/performance.md): one pass over all particles without branches (stress, filter,
-// p', η, η_y), then the point model only where it can change the state; the friction-angle
-// sines are computed once. Every optimisation keeps the states bit-identical.
+// Cost (docs/performance.md): one vectorised pass over all particles (stress, filter, p', η,
+// η_y), then the point model only where it can change the state; the friction-angle sines are
+// computed once; the exponents 0.5 of the moduli and the hardening law are square roots.
 //
 // State is struct-of-arrays (one vector per field); update() does not allocate. A dry scene
 // never constructs this class: nothing is allocated and the DEM's process stage stays off.

@@ -4,7 +4,10 @@
 //   BM_V4Step/every_step     DEM step with particle stress + liquefaction update every step
 //   BM_V4Step/every_10       the scene's interval (10 steps)
 // The counter "particle_steps_per_s" is particles x steps / s; the summary printed at the end
-// gives the extra cost of the liquefaction against the dry step (target <= 30 % every step).
+// gives the extra cost of the liquefaction against the dry step (target <= 30 % every step),
+// in wall time and in CPU time (the steadier figure on a shared machine), each from the
+// fastest repetition: run with --benchmark_repetitions=N --benchmark_enable_random_interleaving
+// on a loaded machine.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -23,31 +26,54 @@ std::map<int, double>& seconds_per_step() {
   static std::map<int, double> m;
   return m;
 }
+std::map<int, double>& cpu_seconds_per_step() {
+  static std::map<int, double> m;
+  return m;
+}
 
-// interval 0: dry.
+// interval 0: dry; -1: dry with the particle stress summed every step (no process), the
+// DEM's share of the liquefaction's cost.
 void BM_V4Step(benchmark::State& state) {
   const int interval = static_cast<int>(state.range(0));
   const scene::Scene s = scene::load_scene(std::string(HOLDWATCH_SOURCE_DIR) +
                                            "/launch_configs/scenes/v4_roll_liquefaction.yaml");
-  dem::CargoModel model(*s.cargo);
+  dem::CargoModel model(*s.cargo, interval < 0);
+  const liquefaction::CargoLiquefaction* liq = nullptr;
   if (interval > 0) {
     liquefaction::CargoLiquefactionDef def = *s.liquefaction;
     def.update_interval_steps = interval;
-    liquefaction::attach_liquefaction(model, def);
+    liq = &liquefaction::attach_liquefaction(model, def);
   }
   model.advance(2000);  // into the roll
+  const long rebuilds0 = model.neighbour_rebuilds();
+  const long radius_updates0 = liq ? liq->radius_updates() : 0;
   long steps = 0;
   for (auto _ : state) {
     model.advance(100);
     steps += 100;
   }
   const double n = static_cast<double>(model.particles().size());
+  const double per_1000 = 1000.0 / static_cast<double>(steps);
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["steps"] = static_cast<double>(steps);
-  state.SetLabel(interval == 0 ? "dry" : "liquefaction every " + std::to_string(interval));
+  // List rebuilds and radius writes per 1000 steps: radius changes cost DEM time too.
+  state.counters["rebuilds_per_1k"] =
+      static_cast<double>(model.neighbour_rebuilds() - rebuilds0) * per_1000;
+  if (liq) {
+    state.counters["radius_writes_per_1k"] =
+        static_cast<double>(liq->radius_updates() - radius_updates0) * per_1000;
+  }
+  state.SetLabel(interval == 0  ? "dry"
+                 : interval < 0 ? "dry, particle stress every step"
+                                : "liquefaction every " + std::to_string(interval));
 }
-BENCHMARK(BM_V4Step)->Arg(0)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_V4Step)->Arg(0)->Arg(-1)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void keep_min(std::map<int, double>& m, int key, double value) {
+  auto it = m.find(key);
+  if (it == m.end() || value < it->second) m[key] = value;
+}
 
 class SideBySide : public benchmark::ConsoleReporter {
  public:
@@ -57,7 +83,9 @@ class SideBySide : public benchmark::ConsoleReporter {
       if (r.run_type != Run::RT_Iteration) continue;
       const std::string name = r.benchmark_name();
       const int arg = std::stoi(name.substr(name.rfind('/') + 1));
-      seconds_per_step()[arg] = r.GetAdjustedRealTime() / 1e3 / 100.0;  // ms per 100 steps
+      // The fastest repetition (ms per 100 steps): on a shared machine the others carry load.
+      keep_min(seconds_per_step(), arg, r.GetAdjustedRealTime() / 1e3 / 100.0);
+      keep_min(cpu_seconds_per_step(), arg, r.GetAdjustedCPUTime() / 1e3 / 100.0);
     }
   }
 };
@@ -68,12 +96,18 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   SideBySide reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  auto& m = seconds_per_step();
-  if (m.count(0) && m.count(1) && m.count(10)) {
-    std::printf("\nV4 (256 disks): DEM step %.3g us; with liquefaction every step %.3g us (+%.1f %%); "
+  for (auto* which : {&seconds_per_step(), &cpu_seconds_per_step()}) {
+    auto& m = *which;
+    if (!(m.count(0) && m.count(1) && m.count(10))) continue;
+    std::printf("%sV4 (256 disks, %s): DEM step %.3g us; with liquefaction every step %.3g us (+%.1f %%); "
                 "every 10 steps %.3g us (+%.1f %%)\n",
+                which == &seconds_per_step() ? "\n" : "", which == &seconds_per_step() ? "wall" : "CPU",
                 m[0] * 1e6, m[1] * 1e6, 100.0 * (m[1] / m[0] - 1.0), m[10] * 1e6,
                 100.0 * (m[10] / m[0] - 1.0));
+    if (m.count(-1)) {
+      std::printf("  of which particle stress every step (DEM): %.3g us (+%.1f %%)\n", m[-1] * 1e6,
+                  100.0 * (m[-1] / m[0] - 1.0));
+    }
   }
   benchmark::Shutdown();
   return 0;

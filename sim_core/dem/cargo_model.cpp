@@ -58,7 +58,7 @@ void ParticleArrays::resize(std::size_t n, bool with_stress) {
                   &inv_inertia, &friction, &rolling_friction, &moisture}) {
     v->assign(n, 0.0);
   }
-  for (auto* v : {&stress_yy, &stress_yz, &stress_zy, &stress_zz}) v->assign(with_stress ? n : 0, 0.0);
+  for (auto* v : {&stress_yy, &stress_zz, &stress_yz}) v->assign(with_stress ? n : 0, 0.0);
 }
 
 CargoModel::CargoModel(const CargoSceneDef& scene, bool with_particle_stress)
@@ -200,6 +200,7 @@ void CargoModel::build_cells() {
   particle_cell_.assign(n, 0);
   y_ref_.assign(n, 0);
   z_ref_.assign(n, 0);
+  r_ref_.assign(n, 0);
 
   // List capacity from the packing bound: disks of radius >= r_min whose centres lie within
   // r_i + r_max + skin of a disk cover at most the annulus area over pi r_min^2 (times 1/0.9069,
@@ -235,6 +236,26 @@ bool CargoModel::needs_rebuild() const {
   const double* __restrict z0 = z_ref_.data();
   // Blocks without an early exit vectorise; the answer is the same as a test per disk.
   constexpr std::size_t kBlock = 256;
+  if (radii_grown_) {
+    // A pair left out of the list was at least r_i + r_j + skin apart; it can touch only once
+    // the displacements and radius growths of both disks add up to the skin, so each disk may
+    // use half of it: rebuild when |displacement| + growth > skin / 2. Shrinking costs nothing.
+    const double* __restrict r = p_.radius.data();
+    const double* __restrict r0 = r_ref_.data();
+    const double half_skin = 0.5 * skin_;
+    for (std::size_t b = 0; b < n; b += kBlock) {
+      const std::size_t e = std::min(n, b + kBlock);
+      int moved = 0;
+      for (std::size_t i = b; i < e; ++i) {
+        const double dy = y[i] - y0[i];
+        const double dz = z[i] - z0[i];
+        const double room = half_skin - std::max(r[i] - r0[i], 0.0);
+        moved |= static_cast<int>(room < 0.0) | static_cast<int>(dy * dy + dz * dz > room * room);
+      }
+      if (moved) return true;
+    }
+    return false;
+  }
   for (std::size_t b = 0; b < n; b += kBlock) {
     const std::size_t e = std::min(n, b + kBlock);
     int moved = 0;
@@ -364,8 +385,10 @@ void CargoModel::rebuild_neighbours() {
 
   std::copy(p_.y.begin(), p_.y.end(), y_ref_.begin());
   std::copy(p_.z.begin(), p_.z.end(), z_ref_.begin());
+  std::copy(p_.radius.begin(), p_.radius.end(), r_ref_.begin());
   ++rebuilds_;
   force_rebuild_ = false;
+  radii_grown_ = false;
 }
 
 void CargoModel::stage_kinematics() {
@@ -426,11 +449,10 @@ void CargoModel::stage_body_forces() {
   } else {
     for (std::size_t i = 0; i < n; ++i) tq[i] = minus_alpha / inv_i[i];
   }
-  if (with_stress_) {
+  if (stress_now_) {
     std::fill(p_.stress_yy.begin(), p_.stress_yy.end(), 0.0);
-    std::fill(p_.stress_yz.begin(), p_.stress_yz.end(), 0.0);
-    std::fill(p_.stress_zy.begin(), p_.stress_zy.end(), 0.0);
     std::fill(p_.stress_zz.begin(), p_.stress_zz.end(), 0.0);
+    std::fill(p_.stress_yz.begin(), p_.stress_yz.end(), 0.0);
   }
 }
 
@@ -464,6 +486,9 @@ void CargoModel::stage_pair_contacts() {
   const int* __restrict start = pair_start_.data();
   const int* __restrict pj = pair_j_.data();
   ContactHistory* __restrict hist = pair_hist_.data();
+  double* __restrict s_yy = p_.stress_yy.data();
+  double* __restrict s_zz = p_.stress_zz.data();
+  double* __restrict s_yz = p_.stress_yz.data();
 
   // Pair constants of two disks with the radius and mass of disk 0 (every pair of a monodisperse
   // bed), computed once here with exactly the operations of the general case below, so that a
@@ -491,6 +516,14 @@ void CargoModel::stage_pair_contacts() {
     const double muri = kRolling ? mur[i] : 0.0;
     const bool i_like0 = ri == r0 && mi == m0;
     double fyi = 0, fzi = 0, ti = 0;
+    // Disk i's stress sums (only pairs with i < j wrote them so far) stay in registers over its
+    // list.
+    double syyi = 0, szzi = 0, syzi = 0;
+    if constexpr (kStress) {
+      syyi = s_yy[i];
+      szzi = s_zz[i];
+      syzi = s_yz[i];
+    }
     const int end = start[i + 1];
     for (int k = start[i]; k < end; ++k) {
       const int j = pj[k];
@@ -579,15 +612,16 @@ void CargoModel::stage_pair_contacts() {
         tq[j] -= mr;
       }
       if constexpr (kStress) {
-        // Compression positive: minus (force on the particle) x (branch vector).
-        p_.stress_yy[i] -= Fy * li * ny;
-        p_.stress_yz[i] -= Fy * li * nz;
-        p_.stress_zy[i] -= Fz * li * ny;
-        p_.stress_zz[i] -= Fz * li * nz;
-        p_.stress_yy[j] -= Fy * lj * ny;
-        p_.stress_yz[j] -= Fy * lj * nz;
-        p_.stress_zy[j] -= Fz * lj * ny;
-        p_.stress_zz[j] -= Fz * lj * nz;
+        // Compression positive: minus (force on the particle) x (branch vector). Disk j feels -F
+        // at the branch vector -lj n: the same F x n, scaled by its own lever, so the tensor
+        // F x n (symmetric part) is formed once for both.
+        const double pyy = Fy * ny, pzz = Fz * nz, pyz = 0.5 * (Fy * nz + Fz * ny);
+        syyi -= li * pyy;
+        szzi -= li * pzz;
+        syzi -= li * pyz;
+        s_yy[j] -= lj * pyy;
+        s_zz[j] -= lj * pzz;
+        s_yz[j] -= lj * pyz;
       }
       ++active;
       if (overlap > max_overlap * two_rmin * kBelowOne) {
@@ -598,6 +632,11 @@ void CargoModel::stage_pair_contacts() {
     fy[i] += fyi;
     fz[i] += fzi;
     tq[i] += ti;
+    if constexpr (kStress) {
+      s_yy[i] = syyi;
+      s_zz[i] = szzi;
+      s_yz[i] = syzi;
+    }
   }
   active_contacts_ = active;
   max_overlap_ = max_overlap;
@@ -681,10 +720,9 @@ void CargoModel::stage_wall_contacts() {
       wall_fz -= Fz;
       wall_m += qy * (-Fz) - qz * (-Fy) - mr;
       if constexpr (kStress) {
-        p_.stress_yy[i] -= Fy * li * ny;
-        p_.stress_yz[i] -= Fy * li * nz;
-        p_.stress_zy[i] -= Fz * li * ny;
-        p_.stress_zz[i] -= Fz * li * nz;
+        p_.stress_yy[i] -= li * (Fy * ny);
+        p_.stress_zz[i] -= li * (Fz * nz);
+        p_.stress_yz[i] -= li * (0.5 * (Fy * nz + Fz * ny));
       }
       ++active;
       const double rel = overlap / (2.0 * ri);
@@ -731,6 +769,8 @@ void CargoModel::step() {
     body();
     s.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
   };
+  // Particle stress is summed only on the steps whose end the process reads it at.
+  stress_now_ = with_stress_ && (!process_ || steps_since_process_ + 1 >= process_interval_);
   run(StageId::kKinematics, [&] { stage_kinematics(); });
   run(StageId::kDrift, [&] { stage_drift(); });
   run(StageId::kNeighbours, [&] {
@@ -739,16 +779,16 @@ void CargoModel::step() {
   run(StageId::kBodyForces, [&] { stage_body_forces(); });
   run(StageId::kPairContacts, [&] {
     if (rolling_) {
-      with_stress_ ? stage_pair_contacts<true, true>() : stage_pair_contacts<true, false>();
+      stress_now_ ? stage_pair_contacts<true, true>() : stage_pair_contacts<true, false>();
     } else {
-      with_stress_ ? stage_pair_contacts<false, true>() : stage_pair_contacts<false, false>();
+      stress_now_ ? stage_pair_contacts<false, true>() : stage_pair_contacts<false, false>();
     }
   });
   run(StageId::kWallContacts, [&] {
     if (rolling_) {
-      with_stress_ ? stage_wall_contacts<true, true>() : stage_wall_contacts<true, false>();
+      stress_now_ ? stage_wall_contacts<true, true>() : stage_wall_contacts<true, false>();
     } else {
-      with_stress_ ? stage_wall_contacts<false, true>() : stage_wall_contacts<false, false>();
+      stress_now_ ? stage_wall_contacts<false, true>() : stage_wall_contacts<false, false>();
     }
   });
   run(StageId::kKick, [&] { stage_kick(); });
@@ -765,7 +805,7 @@ void CargoModel::attach_process(std::unique_ptr<ParticleProcess> process, int in
   if (interval_steps < 1) throw std::invalid_argument("process interval must be >= 1 step");
   if (!with_stress_) {
     with_stress_ = true;
-    for (auto* v : {&p_.stress_yy, &p_.stress_yz, &p_.stress_zy, &p_.stress_zz}) v->assign(p_.size(), 0.0);
+    for (auto* v : {&p_.stress_yy, &p_.stress_zz, &p_.stress_yz}) v->assign(p_.size(), 0.0);
   }
   process_ = ProcessHandle(std::move(process));
   process_interval_ = interval_steps;
@@ -784,6 +824,7 @@ void CargoModel::settle() {
   settling_ = true;
   kinematics_ = HoldKinematics{};
   rebuild_neighbours();
+  stress_now_ = with_stress_;
   stage_body_forces();
   if (rolling_) {
     with_stress_ ? stage_pair_contacts<true, true>() : stage_pair_contacts<true, false>();
@@ -879,7 +920,7 @@ double CargoModel::contact_potential_energy() const {
   return energy;
 }
 
-void CargoModel::radii_changed() {
+void CargoModel::radii_adjusted() {
   const double r_max = *std::max_element(p_.radius.begin(), p_.radius.end());
   if (r_max > cell_radius_max_) {
     throw std::runtime_error("a particle radius grew to " + fmt(r_max) + " m, beyond the " +
@@ -894,6 +935,11 @@ void CargoModel::radii_changed() {
                              " s");
   }
   limits_ = limits;
+  radii_grown_ = true;
+}
+
+void CargoModel::radii_changed() {
+  radii_adjusted();
   force_rebuild_ = true;
 }
 

@@ -4,9 +4,9 @@
 //
 // Design note, one update (after the DEM step's kick, `elapsed` seconds since the last one):
 //  1. Particle stress (§2.1). The DEM leaves the contact sums Σ -f⊗l of the step [N m] in
-//     stress_yy/yz/zy/zz. σ = sum / V_p with V_p = π r² t (1 + e) = π r² t / (1 - n), the
-//     shear part symmetrised ((yz + zy)/2). The moment-imbalance term of §2.1 is antisymmetric
-//     and drops out of the symmetric part; the spin kinetic energy term 2K_s/(3V_p) is below
+//     stress_yy/zz/yz, the shear part already symmetrised ((yz + zy)/2). σ = sum / V_p with
+//     V_p = π r² t (1 + e) = π r² t / (1 - n). The moment-imbalance term of §2.1 is
+//     antisymmetric and drops out of the symmetric part; the spin kinetic energy term 2K_s/(3V_p) is below
 //     1e-4 of the contact stress in these scenes (a disk spinning at 1 rad/s: ~0.03 Pa against
 //     ~1 kPa) and is left out.
 //  2. Smoothing in time. A single step's particle stress jumps with every contact that opens or
@@ -34,7 +34,10 @@
 //  5. UBCSAND update, compaction, saturation and excess pore pressure: ubcsand::update and
 //     apply_compaction (design note of ubcsand.hpp). A particle whose η_y lies inside its yield
 //     surface (within reversal_tolerance below sin φ_mob) is skipped: update() would not change
-//     its state (exactly the same branch test, so skipping is not an approximation).
+//     its state (exactly the same branch test, so skipping is not an approximation). A particle
+//     in steady flow on the peak envelope (surface at the peak, still loading) takes update()'s
+//     peak branch written on the arrays: flow dγ, dilation (sin φ_p - sin φ_cv) dγ and
+//     apply_dilation(), the same equations without gathering the state.
 //  6. Liquefied: a particle is liquefied from the update at which S first reaches S_sat
 //     (§2.3), and stays so: in V4 a few liquefied disks on the peak envelope dilate past the
 //     undrained (cavitation) headroom, so that S falls a little below S_sat again; the flag is
@@ -43,13 +46,19 @@
 //     water pressure u = -ρ_w g ψ(S) (van Genuchten, §2.4) + u_e, computed when asked.
 //  7. Coupling (§2.5): friction μ = friction_from_saturation(S), μ_r =
 //     rolling_friction_from_saturation(S), written for every particle at the first update
-//     (replacing the fill's moisture-basis values) and then whenever a particle's S changes
-//     (no list rebuild; a contact takes the weaker particle's value in the DEM). The radius follows the volume,
-//     r = r0 sqrt((1 + e)/(1 + e0)), at most 1.1 radius_max (the neighbour grid's headroom),
-//     with the disk's inverse inertia 2/(m r²) (mass is kept: water and solids stay). Radii are
-//     written, and radii_changed() called (which rebuilds the neighbour lists), only when some
-//     particle's target radius has moved by more than radius_tolerance r0 from the radius the
-//     DEM has, so that slow compaction does not force a list rebuild at every update.
+//     (replacing the fill's moisture-basis values) and then whenever a particle's S has moved
+//     more than 1e-6 from the S they were computed at (μ lags by at most 2e-5 of itself)
+//     (no list rebuild; a contact takes the weaker particle's value in the DEM). The radius
+//     follows the volume, r = r0 sqrt((1 + e)/(1 + e0)), at most 1.1 radius_max (the neighbour
+//     grid's headroom), with the disk's inverse inertia 2/(m r²) (mass is kept: water and
+//     solids stay). Radii are written, and radii_adjusted() called (the DEM rebuilds its lists
+//     only once growth plus motion use up half the skin), only when some particle's target
+//     radius has moved by more than radius_tolerance r0 from the radius the DEM has: tested as
+//     the void ratio leaving a window computed when the radius was written.
+//
+// Cost (docs/performance.md): one vectorised pass over all particles (stress, filter, p', η,
+// η_y), then the point model only where it can change the state; the friction-angle sines are
+// computed once; the exponents 0.5 of the moduli and the hardening law are square roots.
 //
 // State is struct-of-arrays (one vector per field); update() does not allocate. A dry scene
 // never constructs this class: nothing is allocated and the DEM's process stage stays off.
@@ -139,11 +148,13 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   void gather(std::size_t i, ParticleLiquefactionState& s) const;
   void scatter(std::size_t i, const ParticleLiquefactionState& s);
   void apply_radii(dem::CargoModel& model);
+  void set_radius_window(std::size_t i);
 
   CargoLiquefactionDef def_;
   double thickness_ = 1;
   double total_mass_ = 0;
   double radius_cap_ = 0;
+  UbcsandConstants constants_;
   double sin_peak_ = 0, cohesion_shift_ = 0;
   int tracked_ = 0;
   bool started_ = false;
@@ -154,13 +165,19 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   std::vector<double> sigma_yy_, sigma_zz_, sigma_yz_;
   std::vector<double> dev_a_, dev_b_;
   std::vector<double> mean_effective_, stress_ratio_;
+  // Scratch of one update: yield ratio η_y [-] and |Δ deviator| since the last update [Pa].
+  std::vector<double> yield_ratio_, deviator_change_;
   // UBCSAND state, one array per field of ParticleLiquefactionState.
   std::vector<double> sin_phi_mob_, plastic_shear_, plastic_volumetric_, dilative_;
   std::vector<double> void_ratio_, saturation_, excess_pore_pressure_;
   std::vector<double> loading_dilation_, recoverable_dilation_, reversal_ratio_;
   std::vector<std::int32_t> reversal_count_, loading_direction_;
   // Coupling.
-  std::vector<double> radius0_, void_ratio0_, radius_target_;
+  std::vector<double> radius0_, void_ratio0_;
+  // The radius last written to the DEM [m] and the void ratios between which the target
+  // radius stays within radius_tolerance of it [-].
+  std::vector<double> radius_applied_, void_ratio_low_, void_ratio_high_;
+  std::vector<double> friction_saturation_;  ///< S at which the friction was last written [-]
   std::vector<std::uint8_t> liquefied_;
   std::vector<double> liquefied_at_;
   std::vector<double> mass_;

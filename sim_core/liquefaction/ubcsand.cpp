@@ -11,10 +11,6 @@ namespace {
 
 constexpr double kDegree = kPi / 180.0;
 
-// Undrained dilation can pull the pore water down to about absolute zero pressure before it
-// cavitates: a gauge excess pore pressure of -p_atm.
-constexpr double kCavitationExcessPressure = -kAtmosphericPressure;
-
 // Solids-only guard for a dry particle compacting: the void ratio never reaches zero.
 constexpr double kMinVoidRatio = 1e-6;
 
@@ -35,12 +31,12 @@ bool finite_positive(double x) { return std::isfinite(x) && x > 0.0; }
 //   dλ     = C ∫ ds / (1 - a s)²               = C (s1 - s0) / ((1 - a s0)(1 - a s1))
 //   dε_v^p = C ∫ (sin φ_cv - s) ds / (1 - a s)² = sin φ_cv dλ - C I1,
 //   I1 = ∫ s ds / (1 - a s)² = (I0 - ln((1 - a s0)/(1 - a s1)) / a) / a.
-void harden(const UbcsandParams& params, double p, double s0, double s1, double k_number,
-            PlasticIncrement& increment) {
-  const double sin_peak = std::sin(params.phi_peak);
-  const double sin_cv = std::sin(params.phi_cv);
+void harden(const UbcsandParams& params, const UbcsandConstants& constants, double p, double s0,
+            double s1, double k_number, PlasticIncrement& increment) {
+  const double sin_peak = constants.sin_peak;
+  const double sin_cv = constants.sin_cv;
   const double a = params.r_f / sin_peak;
-  const double c = std::pow(p / params.p_a, 1.0 - params.np) / (1.5 * k_number);
+  const double c = pressure_power(p / params.p_a, 1.0 - params.np) / (1.5 * k_number);
   const double u0 = 1.0 - a * s0;
   const double u1 = 1.0 - a * s1;
   const double ds = s1 - s0;
@@ -53,6 +49,14 @@ void harden(const UbcsandParams& params, double p, double s0, double s1, double 
 }  // namespace
 
 UbcsandParams liquefaction_scene_params() { return UbcsandParams{}; }
+
+UbcsandConstants ubcsand_constants(const UbcsandParams& params) {
+  UbcsandConstants c;
+  c.sin_peak = std::sin(params.phi_peak);
+  c.sin_cv = std::sin(params.phi_cv);
+  c.cohesion_shift = params.cohesion * std::cos(params.phi_peak) / c.sin_peak;
+  return c;
+}
 
 UbcsandParams fraser_river_sand_params() {
   UbcsandParams p;
@@ -131,16 +135,6 @@ ParticleLiquefactionState make_particle_state(double void_ratio, double saturati
   return state;
 }
 
-double elastic_bulk_modulus(const UbcsandParams& params, double mean_effective_stress) {
-  const double p = std::max(mean_effective_stress, params.min_mean_stress);
-  return params.k_b_e * params.p_a * std::pow(p / params.p_a, params.me);
-}
-
-double elastic_shear_modulus(const UbcsandParams& params, double mean_effective_stress) {
-  const double p = std::max(mean_effective_stress, params.min_mean_stress);
-  return params.k_g_e * params.p_a * std::pow(p / params.p_a, params.ne);
-}
-
 double densification_hard(double n1_60) { return std::min(1.0, std::max(0.5, 0.1 * n1_60)); }
 
 double plastic_modulus_number(const UbcsandParams& params,
@@ -150,6 +144,8 @@ double plastic_modulus_number(const UbcsandParams& params,
     k *= (params.secondary_factor + params.reversal_factor * state.reversal_count) *
          densification_hard(params.n1_60) * params.fac_hard;
   }
+  // exp(-rate ε_dil) <= 1 (ε_dil >= 0): with fac_post = 1 the degradation is exactly 1.
+  if (params.fac_post >= 1.0) return k;
   const double degradation =
       std::max(std::exp(-kPostLiquefactionRate * state.dilative_strain), params.fac_post);
   return k * degradation;
@@ -157,15 +153,21 @@ double plastic_modulus_number(const UbcsandParams& params,
 
 PlasticIncrement update(const UbcsandParams& params, const StressPoint& stress,
                         double shear_strain_increment, ParticleLiquefactionState& state) {
+  return update(params, ubcsand_constants(params), stress, shear_strain_increment, state);
+}
+
+PlasticIncrement update(const UbcsandParams& params, const UbcsandConstants& constants,
+                        const StressPoint& stress, double shear_strain_increment,
+                        ParticleLiquefactionState& state) {
   require(std::isfinite(stress.mean_effective_stress) && std::isfinite(stress.stress_ratio) &&
               std::isfinite(shear_strain_increment),
           "ubcsand update: stress and shear strain increment must be finite");
   const double p = std::max(stress.mean_effective_stress, params.min_mean_stress);
   const double eta = std::max(stress.stress_ratio, 0.0);
-  const double sin_peak = std::sin(params.phi_peak);
-  const double sin_cv = std::sin(params.phi_cv);
+  const double sin_peak = constants.sin_peak;
+  const double sin_cv = constants.sin_cv;
   // Ratio that enters the yield function: t / (s + c' cot φ_p).
-  const double cohesion_shift = params.cohesion * std::cos(params.phi_peak) / sin_peak;
+  const double cohesion_shift = constants.cohesion_shift;
   const double eta_yield = eta * p / (p + cohesion_shift);
 
   // A caller that puts the stress exactly on the envelope gets the peak branch despite rounding.
@@ -180,8 +182,8 @@ PlasticIncrement update(const UbcsandParams& params, const StressPoint& stress,
     state.loading_direction = 1;
     const double target = std::min(eta_yield, sin_peak);
     if (target > state.sin_phi_mob) {
-      harden(params, p, state.sin_phi_mob, target, plastic_modulus_number(params, state),
-             increment);
+      harden(params, constants, p, state.sin_phi_mob, target,
+             plastic_modulus_number(params, state), increment);
       state.sin_phi_mob = target;
     }
     if (on_peak) {
@@ -245,26 +247,8 @@ void apply_compaction(const UbcsandParams& params, double plastic_volumetric_str
       state.excess_pore_pressure += std::min(du, available);
     }
   } else if (plastic_volumetric_strain < 0.0) {
-    double remaining = -plastic_volumetric_strain;
-    if (state.saturation >= params.s_sat) {
-      // Undrained dilation pulls the water into tension until it would cavitate.
-      const double k = elastic_bulk_modulus(params, mean_effective_stress);
-      const double headroom = state.excess_pore_pressure - kCavitationExcessPressure;
-      if (k * remaining <= headroom) {
-        state.excess_pore_pressure -= k * remaining;
-        remaining = 0.0;
-      } else {
-        remaining -= headroom / k;
-      }
-    }
-    if (remaining > 0.0) {
-      // The pores open: air (or vapour) enters, S falls, and the tension is released.
-      const double e = state.void_ratio;
-      const double e_new = e + (1.0 + e) * remaining;
-      state.saturation *= e / e_new;
-      state.void_ratio = e_new;
-      state.excess_pore_pressure = 0.0;
-    }
+    apply_dilation(params, -plastic_volumetric_strain, mean_effective_stress, state.saturation,
+                   state.void_ratio, state.excess_pore_pressure);
   }
 }
 

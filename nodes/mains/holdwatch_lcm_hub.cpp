@@ -3,10 +3,10 @@
 // connect unchanged. Why a second hub: the Java hub writes every frame in several small writes
 // on sockets without TCP_NODELAY, so on a connection that carries data both ways (a node that
 // subscribes and publishes) Nagle's algorithm holds the rest of each frame until the peer's
-// delayed ACK (40 ms and more): IMU -> cargo state took 100-180 ms through it (docs/performance.md).
-// This hub sends each frame with one write on TCP_NODELAY sockets, listens on 127.0.0.1 only
-// (the Java hub listens on every interface), and never blocks on a slow client: each client has
-// its own output buffer (bounded; frames beyond it are dropped and counted).
+// delayed ACK (40 ms and more): IMU -> cargo state took 100-180 ms through it
+// (docs/performance.md). This hub sends each frame with one write on TCP_NODELAY sockets, listens
+// on 127.0.0.1 only (the Java hub listens on every interface), and never blocks on a slow client:
+// each client has its own output buffer (bounded; frames beyond it are dropped and counted).
 //
 //   holdwatch_lcm_hub [--port N]      (default 7700; SIGINT/SIGTERM stop it)
 #include <arpa/inet.h>
@@ -33,9 +33,9 @@ constexpr std::uint32_t kMagicServer = 0x287617fa;
 constexpr std::uint32_t kMagicClient = 0x287617fb;
 constexpr std::uint32_t kVersion = 0x0100;
 constexpr std::uint32_t kPublish = 1, kSubscribe = 2, kUnsubscribe = 3;
-constexpr std::uint32_t kMaxChannel = 1024;           // LCM allows 63; refuse garbage early
-constexpr std::uint32_t kMaxPayload = 64u << 20;      // [bytes]
-constexpr std::size_t kMaxBacklog = 64u << 20;        // per client output buffer [bytes]
+constexpr std::uint32_t kMaxChannel = 1024;       // LCM allows 63; refuse garbage early
+constexpr std::uint32_t kMaxPayload = 64u << 20;  // [bytes]
+constexpr std::size_t kMaxBacklog = 64u << 20;    // per client output buffer [bytes]
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) {
@@ -133,8 +133,9 @@ class Hub {
         }
       }
     }
-    std::fprintf(stderr, "holdwatch_lcm_hub: stopping, %llu frames relayed, %llu dropped (slow clients)\n",
-                 static_cast<unsigned long long>(relayed_), static_cast<unsigned long long>(dropped_));
+    std::fprintf(
+        stderr, "holdwatch_lcm_hub: stopping, %llu frames relayed, %llu dropped (slow clients)\n",
+        static_cast<unsigned long long>(relayed_), static_cast<unsigned long long>(dropped_));
   }
 
  private:
@@ -193,9 +194,11 @@ class Hub {
       if (!have(8)) break;
       const std::uint32_t type = get_u32(in, at);
       const std::uint32_t channel_len = get_u32(in, at + 4);
-      if ((type != kPublish && type != kSubscribe && type != kUnsubscribe) || channel_len > kMaxChannel) {
-        std::fprintf(stderr, "holdwatch_lcm_hub: bad frame (type %u, channel length %u): client closed\n", type,
-                     channel_len);
+      if ((type != kPublish && type != kSubscribe && type != kUnsubscribe) ||
+          channel_len > kMaxChannel) {
+        std::fprintf(stderr,
+                     "holdwatch_lcm_hub: bad frame (type %u, channel length %u): client closed\n",
+                     type, channel_len);
         c.closing = true;
         break;
       }
@@ -205,7 +208,8 @@ class Hub {
         if (!have(8 + channel_len + 4)) break;
         const std::uint32_t data_len = get_u32(in, at + 8 + channel_len);
         if (data_len > kMaxPayload) {
-          std::fprintf(stderr, "holdwatch_lcm_hub: message of %u bytes on '%s' refused: client closed\n",
+          std::fprintf(stderr,
+                       "holdwatch_lcm_hub: message of %u bytes on '%s' refused: client closed\n",
                        data_len, channel.c_str());
           c.closing = true;
           break;
@@ -220,8 +224,10 @@ class Hub {
           try {
             c.subs.push_back({channel, std::regex(channel, std::regex::ECMAScript)});
           } catch (const std::regex_error&) {
-            std::fprintf(stderr, "holdwatch_lcm_hub: subscription '%s' is not a regular expression: ignored\n",
-                         channel.c_str());
+            std::fprintf(
+                stderr,
+                "holdwatch_lcm_hub: subscription '%s' is not a regular expression: ignored\n",
+                channel.c_str());
           }
         } else {
           for (std::size_t i = 0; i < c.subs.size(); ++i) {

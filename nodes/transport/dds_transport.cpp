@@ -79,7 +79,8 @@ fdds::DomainParticipantQos loopbackParticipantQos(const DdsOptions& o) {
   pqos.wire_protocol().builtin.initialPeersList.push_back(loopbackUdp());
   // A peer that dies without saying goodbye (killed) is dropped after 3 s, not the default 20 s,
   // so that its topics are reported lost promptly (announcements every 1 s keep live peers).
-  pqos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(3, 0);
+  pqos.wire_protocol().builtin.discovery_config.leaseDuration =
+      eprosima::fastrtps::Duration_t(3, 0);
   pqos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
       eprosima::fastrtps::Duration_t(1, 0);
   if (!o.shared_memory) pqos.wire_protocol().default_unicast_locator_list.push_back(loopbackUdp());
@@ -94,12 +95,14 @@ fdds::DomainParticipantQos loopbackParticipantQos(const DdsOptions& o) {
 // large outputs (forecasts) stay VOLATILE so that no writer holds 10000 of them.
 template <class M>
 constexpr bool durableSensor(Qos qos) {
-  return qos == Qos::kReliable && (std::is_same_v<M, msg::Imu> || std::is_same_v<M, msg::FluidPressure>);
+  return qos == Qos::kReliable &&
+         (std::is_same_v<M, msg::Imu> || std::is_same_v<M, msg::FluidPressure>);
 }
 
 fdds::DataWriterQos writerQos(Qos qos, bool durable) {
   fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
-  q.durability().kind = durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+  q.durability().kind =
+      durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   if (qos == Qos::kReliable) {
     q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
     q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 100000000u);
@@ -121,7 +124,8 @@ fdds::DataWriterQos writerQos(Qos qos, bool durable) {
 
 fdds::DataReaderQos readerQos(Qos qos, bool durable) {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
-  q.durability().kind = durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+  q.durability().kind =
+      durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   if (qos == Qos::kReliable) {
     q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
     q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
@@ -159,17 +163,20 @@ struct DdsTransport::Impl {
     std::lock_guard<std::mutex> lock(health_mutex);
     if (change < 0) {
       ++health.outages;
-      health.event = std::string("lost a ") + peer + " of " + topic + " (" + std::to_string(count) + " left)";
+      health.event =
+          std::string("lost a ") + peer + " of " + topic + " (" + std::to_string(count) + " left)";
     } else if (change > 0 && health.outages > health.recoveries) {
       ++health.recoveries;
-      health.event = std::string("a ") + peer + " of " + topic + " matched again (" + std::to_string(count) + " now)";
+      health.event = std::string("a ") + peer + " of " + topic + " matched again (" +
+                     std::to_string(count) + " now)";
     }
   }
 
   class WriterListener final : public fdds::DataWriterListener {
    public:
     WriterListener(Impl* impl, std::string topic) : impl_(impl), topic_(std::move(topic)) {}
-    void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+    void on_publication_matched(fdds::DataWriter*,
+                                const fdds::PublicationMatchedStatus& s) override {
       impl_->matched(topic_, "subscriber", s.current_count_change, s.current_count);
     }
 
@@ -207,9 +214,12 @@ struct DdsTransport::Impl {
   class ReaderListener final : public fdds::DataReaderListener {
    public:
     ReaderListener(Impl* impl, std::string topic, Callback<M> cb)
-        : impl_(impl), topic_(std::move(topic)), cb_(std::make_shared<Callback<M>>(std::move(cb))) {}
+        : impl_(impl),
+          topic_(std::move(topic)),
+          cb_(std::make_shared<Callback<M>>(std::move(cb))) {}
 
-    void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
+    void on_subscription_matched(fdds::DataReader*,
+                                 const fdds::SubscriptionMatchedStatus& s) override {
       impl_->matched(topic_, "publisher", s.current_count_change, s.current_count);
     }
 
@@ -242,7 +252,8 @@ struct DdsTransport::Impl {
     // otherwise die with the writer (at exit, the last states and diagnostics).
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     for (auto& [name, w] : writers) {
-      const auto left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+      const auto left =
+          std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
       if (left <= 0) break;
       w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(left));
     }
@@ -306,8 +317,10 @@ template <class M>
 void DdsTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb) {
   using Wire = decltype(DdsConverter::toMessage(std::declval<const M&>()));
   fdds::Topic* t = impl_->topicFor<Wire>(topic);
-  auto listener = std::make_unique<Impl::ReaderListener<M, Wire>>(impl_.get(), topic, std::move(cb));
-  fdds::DataReader* r = impl_->subscriber->create_datareader(t, readerQos(qos, durableSensor<M>(qos)), listener.get());
+  auto listener =
+      std::make_unique<Impl::ReaderListener<M, Wire>>(impl_.get(), topic, std::move(cb));
+  fdds::DataReader* r = impl_->subscriber->create_datareader(
+      t, readerQos(qos, durableSensor<M>(qos)), listener.get());
   if (!r) throw std::runtime_error("DDS: cannot create a reader for '" + topic + "'");
   impl_->readers.emplace(topic, r);
   impl_->listeners.push_back(std::move(listener));
@@ -366,7 +379,8 @@ bool DdsTransport::waitForPublishers(const std::string& topic, std::size_t count
     for (auto it = range.first; it != range.second; ++it) {
       fdds::SubscriptionMatchedStatus status;
       it->second->get_subscription_matched_status(status);
-      all = all && status.current_count >= 0 && static_cast<std::size_t>(status.current_count) >= count;
+      all = all && status.current_count >= 0 &&
+            static_cast<std::size_t>(status.current_count) >= count;
     }
     if (all) return true;
     if (std::chrono::steady_clock::now() >= deadline) return false;

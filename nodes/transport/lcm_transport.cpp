@@ -143,8 +143,9 @@ struct LcmTransport::Impl {
       std::lock_guard<std::mutex> lock(health_mutex);
       ++health.recoveries;
     }
-    setEvent("reconnected to the LCM hub at " + url + " after " + seconds(now - lost_at) + " offline (" +
-             std::to_string(health.dropped_offline) + " messages dropped meanwhile)");
+    setEvent("reconnected to the LCM hub at " + url + " after " + seconds(now - lost_at) +
+             " offline (" + std::to_string(health.dropped_offline) +
+             " messages dropped meanwhile)");
     std::fprintf(stderr, "holdwatch lcm: reconnected to %s\n", url.c_str());
     return check();
   }
@@ -201,8 +202,8 @@ void LcmTransport::publishT(const std::string& topic, Qos, const M& m) {
 template <class M>
 void LcmTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb) {
   using Wire = decltype(LcmConverter::toMessage(std::declval<const M&>()));
-  auto handler = std::make_unique<Handler<M, Wire>>(topic, qos, std::move(cb), &impl_->stats.delivered,
-                                                    &impl_->stats.rejected);
+  auto handler = std::make_unique<Handler<M, Wire>>(
+      topic, qos, std::move(cb), &impl_->stats.delivered, &impl_->stats.rejected);
   // Offline, the subscription is made with the next connection.
   if (impl_->check() && !handler->subscribeOn(*impl_->lcm)) {
     throw std::runtime_error("LCM could not subscribe to '" + topic + "'");

@@ -107,12 +107,13 @@ struct RosTransport::Impl {
       args[1] = r.topic;
       args[2] = r.datatype;
       args[3] = api;
-      if (!ros::master::execute(r.publisher ? "registerPublisher" : "registerSubscriber", args, result,
-                                payload, false)) {
+      if (!ros::master::execute(r.publisher ? "registerPublisher" : "registerSubscriber", args,
+                                result, payload, false)) {
         continue;
       }
       ++done;
-      if (r.publisher || payload.getType() != XmlRpc::XmlRpcValue::TypeArray || payload.size() == 0) continue;
+      if (r.publisher || payload.getType() != XmlRpc::XmlRpcValue::TypeArray || payload.size() == 0)
+        continue;
       std::string host;
       std::uint32_t port = 0;
       if (!ros::network::splitURI(api, host, port)) continue;
@@ -137,15 +138,20 @@ struct RosTransport::Impl {
       const bool now_up = ros::master::check();
       if (up && !now_up) {
         lost_at = std::chrono::steady_clock::now();
-        setHealth(false, "lost the ROS master at " + ros::master::getURI() +
-                             "; links to connected nodes go on, new nodes cannot find this one", true, false);
-        std::fprintf(stderr, "holdwatch ros: lost the master at %s\n", ros::master::getURI().c_str());
+        setHealth(false,
+                  "lost the ROS master at " + ros::master::getURI() +
+                      "; links to connected nodes go on, new nodes cannot find this one",
+                  true, false);
+        std::fprintf(stderr, "holdwatch ros: lost the master at %s\n",
+                     ros::master::getURI().c_str());
       } else if (!up && now_up) {
         const int n = registerAgain();
         char buf[200];
-        std::snprintf(buf, sizeof buf, "the ROS master at %s is back after %.1f s: %d topics registered again",
-                      ros::master::getURI().c_str(),
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - lost_at).count(), n);
+        std::snprintf(
+            buf, sizeof buf,
+            "the ROS master at %s is back after %.1f s: %d topics registered again",
+            ros::master::getURI().c_str(),
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - lost_at).count(), n);
         setHealth(true, buf, false, true);
         std::fprintf(stderr, "holdwatch ros: %s\n", buf);
       }

@@ -98,10 +98,10 @@ struct TransportStats {
 // each topic (DDS has no server: "connected" stays true, peers lost and found are events).
 struct TransportHealth {
   bool connected = true;
-  std::uint64_t outages = 0;            // times the server was lost (LCM, ROS) or a peer (DDS)
-  std::uint64_t recoveries = 0;         // times it came back (reconnected, re-registered, rematched)
-  std::uint64_t dropped_offline = 0;    // publishes dropped while not connected (LCM)
-  std::string event;                    // the latest event, for people ("" while none)
+  std::uint64_t outages = 0;          // times the server was lost (LCM, ROS) or a peer (DDS)
+  std::uint64_t recoveries = 0;       // times it came back (reconnected, re-registered, rematched)
+  std::uint64_t dropped_offline = 0;  // publishes dropped while not connected (LCM)
+  std::string event;                  // the latest event, for people ("" while none)
 };
 
 namespace detail {
@@ -158,7 +158,8 @@ class Transport {
   // Waits until a subscribed topic has at least `count` matched publishers (the reader side of
   // the match, which DDS and ROS establish separately from the writer side); false on timeout.
   // In-process (a subscription receives at once) and LCM (cannot tell) return true at once.
-  virtual bool waitForPublishers(const std::string& topic, std::size_t count, std::chrono::nanoseconds timeout) {
+  virtual bool waitForPublishers(const std::string& topic, std::size_t count,
+                                 std::chrono::nanoseconds timeout) {
     (void)topic, (void)count, (void)timeout;
     return true;
   }

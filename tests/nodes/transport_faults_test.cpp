@@ -14,7 +14,6 @@
 //    and receives from it.
 // In each case the predictor process stays alive throughout and exits 0 when stopped.
 #include <gtest/gtest.h>
-
 #include <signal.h>
 #include <unistd.h>
 
@@ -38,7 +37,8 @@ namespace ts = holdwatch::test_support;
 namespace {
 
 const std::string kTransport = HOLDWATCH_TEST_TRANSPORT;
-const std::string kScene = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes/t1_small_voyage.yaml";
+const std::string kScene =
+    std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes/t1_small_voyage.yaml";
 
 std::string value_of(const msg::DiagnosticArray& d, const std::string& key) {
   for (const msg::KeyValue& kv : d.status.at(0).values) {
@@ -82,12 +82,15 @@ struct FaultRun {
     }
     observer = tr::makeTransport(kTransport, o);
     observer->subscribe(tr::topics::diagnostics(), [this](const msg::DiagnosticArray& m) {
-      if (!m.status.empty() && m.status[0].hardware_id == "predictor") predictor_diagnostics.push_back(m);
+      if (!m.status.empty() && m.status[0].hardware_id == "predictor")
+        predictor_diagnostics.push_back(m);
     });
-    observer->subscribe(tr::topics::cargoState(1), [this](const msg::CargoState& m) { states.push_back(m); });
+    observer->subscribe(tr::topics::cargoState(1),
+                        [this](const msg::CargoState& m) { states.push_back(m); });
   }
 
-  ts::ChildProcess start(const std::string& exe, const std::vector<std::string>& extra, const std::string& log) {
+  ts::ChildProcess start(const std::string& exe, const std::vector<std::string>& extra,
+                         const std::string& log) {
     std::vector<std::string> argv{exe, "--scene", kScene};
     argv.insert(argv.end(), args.begin(), args.end());
     argv.insert(argv.end(), extra.begin(), extra.end());
@@ -112,7 +115,9 @@ struct FaultRun {
     return predictor_diagnostics.empty() ? nullptr : &predictor_diagnostics.back();
   }
   long imu_received() const { return last() ? number_of(*last(), "imu_received") : -1; }
-  std::string event() const { return last() ? value_of(*last(), "transport_event") : "(no diagnostics)"; }
+  std::string event() const {
+    return last() ? value_of(*last(), "transport_event") : "(no diagnostics)";
+  }
 };
 
 std::vector<std::string> simulator_args() {
@@ -125,14 +130,18 @@ std::vector<std::string> simulator_args() {
 
 TEST(TransportFaults, NodeSurvivesTheMiddlewareGoingAndComing) {
   FaultRun run;
-  ts::ChildProcess predictor = run.start(HOLDWATCH_PREDICTOR_NODE, {"--idle-timeout", "120"}, "predictor.log");
+  ts::ChildProcess predictor =
+      run.start(HOLDWATCH_PREDICTOR_NODE, {"--idle-timeout", "120"}, "predictor.log");
   if (kTransport == "lcm") {
     // LCM cannot count subscribers: the predictor's start-up status says it has subscribed.
-    ASSERT_TRUE(run.spin_until([&] { return run.last() != nullptr; }, std::chrono::seconds(30))) << predictor.logTail();
+    ASSERT_TRUE(run.spin_until([&] { return run.last() != nullptr; }, std::chrono::seconds(30)))
+        << predictor.logTail();
   }
-  ts::ChildProcess simulator = run.start(HOLDWATCH_SIMULATOR_NODE, simulator_args(), "simulator.log");
+  ts::ChildProcess simulator =
+      run.start(HOLDWATCH_SIMULATOR_NODE, simulator_args(), "simulator.log");
   // Running: the predictor receives IMU and publishes states.
-  ASSERT_TRUE(run.spin_until([&] { return run.imu_received() > 100 && !run.states.empty(); }, std::chrono::seconds(60)))
+  ASSERT_TRUE(run.spin_until([&] { return run.imu_received() > 100 && !run.states.empty(); },
+                             std::chrono::seconds(60)))
       << simulator.logTail() << predictor.logTail();
 
   // The fault.
@@ -153,8 +162,9 @@ TEST(TransportFaults, NodeSurvivesTheMiddlewareGoingAndComing) {
 
   // The predictor says what happened (after the outage is over for LCM, whose diagnostics could
   // not leave meanwhile).
-  ASSERT_TRUE(run.spin_until([&] { return run.last() && number_of(*run.last(), "transport_outages") >= 1; },
-                             std::chrono::seconds(30)))
+  ASSERT_TRUE(
+      run.spin_until([&] { return run.last() && number_of(*run.last(), "transport_outages") >= 1; },
+                     std::chrono::seconds(30)))
       << run.event() << predictor.logTail();
   EXPECT_TRUE(predictor.running()) << predictor.logTail();
   if (kTransport == "dds") {
@@ -177,19 +187,20 @@ TEST(TransportFaults, NodeSurvivesTheMiddlewareGoingAndComing) {
   const std::size_t states_before = run.states.size();
   ASSERT_TRUE(run.spin_until(
       [&] {
-        return number_of(*run.last(), "transport_recoveries") >= 1 && run.imu_received() > imu_before + 100 &&
-               run.states.size() > states_before + 5;
+        return number_of(*run.last(), "transport_recoveries") >= 1 &&
+               run.imu_received() > imu_before + 100 && run.states.size() > states_before + 5;
       },
       std::chrono::seconds(60)))
-      << "imu_received " << run.imu_received() << " (was " << imu_before << "), event: " << run.event() << "\n"
+      << "imu_received " << run.imu_received() << " (was " << imu_before
+      << "), event: " << run.event() << "\n"
       << predictor.logTail() << (kTransport == "lcm" ? simulator.logTail() : simulator2.logTail());
   if (kTransport == "lcm") {
     EXPECT_NE(run.event().find("reconnected to the LCM hub"), std::string::npos) << run.event();
     EXPECT_EQ(value_of(*run.last(), "transport_connected"), "true");
   }
   std::printf("predictor /diagnostics: outages %ld, recoveries %ld, event: %s\n",
-              number_of(*run.last(), "transport_outages"), number_of(*run.last(), "transport_recoveries"),
-              run.event().c_str());
+              number_of(*run.last(), "transport_outages"),
+              number_of(*run.last(), "transport_recoveries"), run.event().c_str());
   EXPECT_TRUE(predictor.running()) << predictor.logTail();
   EXPECT_EQ(predictor.stop(), 0) << predictor.logTail();
   if (kTransport == "lcm") {

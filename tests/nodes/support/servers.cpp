@@ -64,8 +64,8 @@ void LcmHub::start() {
   }
 #endif
   if (kind_ == Kind::kJava) {
-    process_ = ChildProcess({"java", "-cp", "/usr/share/java/lcm.jar", "lcm.lcm.TCPService", port}, {},
-                            dir_.path() + "/lcm_hub.log");
+    process_ = ChildProcess({"java", "-cp", "/usr/share/java/lcm.jar", "lcm.lcm.TCPService", port},
+                            {}, dir_.path() + "/lcm_hub.log");
   }
   if (!waitForTcpPort(port_, std::chrono::milliseconds(20000))) {
     const std::string log = process_.logTail();

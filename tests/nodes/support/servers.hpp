@@ -3,11 +3,11 @@
 //
 //   RosCore core;                       // roscore -p <free port>, private ROS_HOME/ROS_LOG_DIR
 //   core.masterUri();                   // "http://127.0.0.1:<port>"
-//   core.env();                         // ROS_MASTER_URI, ROS_IP, ROS_HOME, ROS_LOG_DIR for children
-//   LcmHub hub;                         // holdwatch_lcm_hub --port <port> (nodes/mains/), or
-//   LcmHub hub(LcmHub::Kind::kJava);    // java -cp /usr/share/java/lcm.jar lcm.lcm.TCPService <port>
-//   hub.url();                          // "tcpq://127.0.0.1:<port>"
-//   core.restart(); hub.restart();      // stop by PID, start again on the same port (fault tests)
+//   core.env();                         // ROS_MASTER_URI, ROS_IP, ROS_HOME, ROS_LOG_DIR for
+//   children LcmHub hub;                         // holdwatch_lcm_hub --port <port> (nodes/mains/),
+//   or LcmHub hub(LcmHub::Kind::kJava);    // java -cp /usr/share/java/lcm.jar lcm.lcm.TCPService
+//   <port> hub.url();                          // "tcpq://127.0.0.1:<port>" core.restart();
+//   hub.restart();      // stop by PID, start again on the same port (fault tests)
 // Both throw std::runtime_error (with the server's log) if the server is not up within 20 s.
 #pragma once
 

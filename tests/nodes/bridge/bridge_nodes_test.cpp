@@ -6,7 +6,8 @@
 //
 //  * OverRos: roscore (started here, stopped by PID), holdwatch_simulator_node,
 //    holdwatch_predictor_node and holdwatch_bridge_node on T1 for 40 s of simulated time at 4x
-//    real time; the predictor's heel-forecast warning 9104/0 (22.8 s) is acknowledged.
+//    real time, the heel limit lowered to 0.1 deg so that the predictor raises a heel-forecast
+//    warning 9104/0 (12.8 s) on this calm-enough voyage; that warning is acknowledged.
 //  * InProcessReplay: `holdwatch replay bags/rapid_liquefaction_heel.bag --rate 4 --bridge ...`
 //    (the bridge on the replay's in-process bus); the cargo-liquefied warning 9103/1 (6.5 s) is
 //    acknowledged, and warnings.csv shows it.
@@ -92,12 +93,13 @@ TEST(BridgeNodes, OverRos) {
   // Its first heartbeat says it is up and subscribed.
   ASSERT_TRUE(peer.receive(std::chrono::seconds(30), [&] { return peer.count("HBT") > 0; })) << bridge.logTail();
   ts::ChildProcess predictor(node(HOLDWATCH_PREDICTOR_NODE, {"--deterministic", "--reliable-sensors", "--duration", "38",
-                                                             "--idle-timeout", "30"}),
+                                                             "--idle-timeout", "30", "--set",
+                                                             "predictor.alerts.heel_limit_deg=0.1"}),
                              core.env(), logs.path() + "/predictor.log");
   ts::ChildProcess simulator(node(HOLDWATCH_SIMULATOR_NODE, {"--reliable-sensors", "--use-sim-time", "--duration", "40",
                                                              "--rate", "4", "--wait-for-subscribers", "1"}),
                              core.env(), logs.path() + "/simulator.log");
-  // The heel-forecast warning of T1 arrives as ALF active-unacknowledged; the bridge acknowledges.
+  // The heel-forecast warning arrives as ALF active-unacknowledged; the bridge acknowledges.
   ASSERT_TRUE(wait_for_state(peer, 9104, 0, "V", std::chrono::seconds(90), spin))
       << simulator.logTail() << predictor.logTail() << bridge.logTail();
   peer.send_acn(listen, 9104, 0, 'A');

@@ -488,10 +488,14 @@ void PredictorApp::publish_diagnostics(double t_now) {
   const std::uint64_t dropped = dropped_inputs();
   const std::uint64_t dropped_now = dropped - dropped_at_last_diagnostics_;
   dropped_at_last_diagnostics_ = dropped;
+  // Messages the transport refused before they were messages (damaged bytes, wrong type).
+  const transport::TransportStats link = transport_.stats();
+  const std::uint64_t refused_now = link.rejected - transport_rejected_at_last_diagnostics_;
+  transport_rejected_at_last_diagnostics_ = link.rejected;
   const bool warn = !h.lost_sensors.empty() || !h.stuck_sensors.empty() || !degraded_.empty() ||
                     stats_.late_dropped > 0 || stats_.imu_rejected > 0 ||
                     stats_.pressure_rejected > 0 || stats_.buffer_overflow_dropped > 0 ||
-                    dropped_now > 0;
+                    dropped_now > 0 || refused_now > 0;
   s.level = unhealthy ? msg::DiagnosticLevel::kError : warn ? msg::DiagnosticLevel::kWarn : msg::DiagnosticLevel::kOk;
   s.message = unhealthy                 ? "a hold model is not healthy"
               : !h.lost_sensors.empty() ? "pore-pressure sensors lost: " + id_list(h.lost_sensors)
@@ -500,6 +504,8 @@ void PredictorApp::publish_diagnostics(double t_now) {
               : !degraded_.empty() ? degraded_
               : dropped_now > 0    ? "input dropped: " + std::to_string(dropped_now) +
                                       " samples since the last status (flood, late or buffer full)"
+              : refused_now > 0    ? "messages refused by the transport: " + std::to_string(refused_now) +
+                                      " since the last status (" + link.last_rejection + ")"
               : stats_.imu_received == 0 ? "waiting for /hull/imu"
                                          : "running";
   const auto kv = [&](const std::string& k, const std::string& v) { s.values.push_back({k, v}); };
@@ -521,6 +527,8 @@ void PredictorApp::publish_diagnostics(double t_now) {
     }
   }
   kv("late_dropped", std::to_string(stats_.late_dropped));
+  kv("transport_rejected", std::to_string(link.rejected));
+  if (!link.last_rejection.empty()) kv("transport_last_rejection", link.last_rejection);
   kv("input_dropped", std::to_string(dropped));
   kv("buffer_overflow_dropped", std::to_string(stats_.buffer_overflow_dropped));
   kv("buffered_inputs", std::to_string(buffer_.size()));

@@ -185,6 +185,7 @@ class PredictorApp {
   int forecast_members_next_ = 0;
   std::string degraded_;
   std::uint64_t dropped_at_last_diagnostics_ = 0;
+  std::uint64_t transport_rejected_at_last_diagnostics_ = 0;
   PredictorAppStats stats_;
 };
 

@@ -32,14 +32,14 @@ set(HOLDWATCH_ROSBAG_LIBRARIES ${HOLDWATCH_ROSBAG_STORAGE_LIB} ${HOLDWATCH_CONSO
     CACHE INTERNAL "rosbag storage libraries")
 
 set(bag_sources bag_message.cpp bag_sink.cpp bag_reader.cpp recording_transport.cpp
-                rosbag_writer.cpp rosbag_reader.cpp rosbag_check.cpp wire_check.cpp)
+                rosbag_writer.cpp rosbag_reader.cpp rosbag_check.cpp)
 if(TARGET holdwatch_msgs_lcm)
   list(APPEND bag_sources lcm_log.cpp)
 endif()
 add_library(holdwatch_bag STATIC ${bag_sources})
 target_include_directories(holdwatch_bag PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(holdwatch_bag SYSTEM PRIVATE ${HOLDWATCH_ROSBAG_INCLUDE_DIRS})
-target_link_libraries(holdwatch_bag PUBLIC holdwatch_transport
+target_link_libraries(holdwatch_bag PUBLIC holdwatch_transport holdwatch_wire_check
                       PRIVATE holdwatch_msgs_ros ${HOLDWATCH_ROSBAG_LIBRARIES})
 if(TARGET holdwatch_msgs_lcm)
   target_link_libraries(holdwatch_bag PRIVATE holdwatch_msgs_lcm)
@@ -47,17 +47,6 @@ if(TARGET holdwatch_msgs_lcm)
 endif()
 holdwatch_project_target(holdwatch_bag)
 
-# wire_check.cpp walks LCM encodings by the .lcm sources themselves: compiled in as one string.
-file(GLOB lcm_defs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/msgs/lcm/*.lcm)
-set(lcm_text "")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${lcm_defs})
-foreach(f ${lcm_defs})
-  file(READ ${f} content)
-  string(APPEND lcm_text "${content}\n")
-endforeach()
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gen/lcm_definitions.inc
-     CONTENT "constexpr char kLcmDefinitions[] = R\"lcmdefs(${lcm_text})lcmdefs\";\n" @ONLY)
-target_include_directories(holdwatch_bag PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen)
 
 # holdwatch_bag_apps: the node apps over bags: recordVoyage() (SimulatorApp -> bag) and
 # replayRecording() (bag -> PredictorApp, deterministic).

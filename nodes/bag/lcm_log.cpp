@@ -9,7 +9,7 @@
 #include <limits>
 #include <map>
 
-#include "nodes/bag/wire_check.hpp"
+#include "nodes/transport/wire_check.hpp"
 #include "nodes/transport/convert_common.hpp"
 #include "nodes/transport/lcm_converters.hpp"
 
@@ -144,7 +144,7 @@ template <MessageKind K>
 AnyMessage decodeAs(const std::vector<std::uint8_t>& data) {
   using L = typename LcmOf<K>::T;
   // lcm-gen's decoder sizes arrays from counts on the wire before it checks the bytes left.
-  const std::string problem = lcmWireProblem(L::getTypeName(), data.data(), data.size());
+  const std::string problem = tr::lcmWireProblem(L::getTypeName(), data.data(), data.size());
   if (!problem.empty()) {
     throw BagError(std::string("the holdwatch_lcm::") + L::getTypeName() + " is damaged: " + problem);
   }

@@ -11,7 +11,7 @@
 #include <map>
 
 #include "nodes/bag/rosbag_check.hpp"
-#include "nodes/bag/wire_check.hpp"
+#include "nodes/transport/wire_check.hpp"
 #include "nodes/transport/ros_converters.hpp"
 
 namespace holdwatch::nodes::bag {
@@ -55,7 +55,7 @@ AnyMessage convertAs(const rosbag::MessageInstance& m) {
   std::vector<std::uint8_t> bytes(m.size());
   ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
   m.write(out);
-  const std::string problem = rosWireProblem(ros::message_traits::datatype<Ros>(),
+  const std::string problem = tr::rosWireProblem(ros::message_traits::datatype<Ros>(),
                                              ros::message_traits::definition<Ros>(), bytes.data(),
                                              bytes.size());
   if (!problem.empty()) throw BagError("the " + std::string(rosTypeName(K)) + " is damaged: " + problem);

@@ -155,8 +155,15 @@ struct DdsTransport::Impl {
   std::condition_variable arrived;
   std::deque<std::function<void()>> queue;
   std::atomic<std::uint64_t> published{0}, delivered{0}, rejected{0};
-  mutable std::mutex health_mutex;
+  mutable std::mutex health_mutex;  // also guards last_rejection
   TransportHealth health;
+  std::string last_rejection;
+
+  void reject(std::string why) {
+    ++rejected;
+    std::lock_guard<std::mutex> lock(health_mutex);
+    last_rejection = std::move(why);
+  }
 
   // A peer's endpoint on `topic` left (its participant's lease ran out: killed, or closed) or
   // came (again). Fast DDS listener threads call this.
@@ -232,8 +239,8 @@ struct DdsTransport::Impl {
         std::shared_ptr<const M> m;
         try {
           m = std::make_shared<const M>(DdsConverter::fromMessage(sample));
-        } catch (const std::invalid_argument&) {
-          ++impl_->rejected;
+        } catch (const std::invalid_argument& e) {
+          impl_->reject(topic_ + ": " + e.what());
           continue;
         }
         auto cb = cb_;
@@ -395,7 +402,9 @@ TransportHealth DdsTransport::health() const {
 }
 
 TransportStats DdsTransport::stats() const {
-  return {impl_->published.load(), impl_->delivered.load(), impl_->rejected.load()};
+  std::lock_guard<std::mutex> lock(impl_->health_mutex);
+  return {impl_->published.load(), impl_->delivered.load(), impl_->rejected.load(),
+          impl_->last_rejection};
 }
 
 }  // namespace holdwatch::nodes::transport

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "nodes/transport/lcm_converters.hpp"
+#include "nodes/transport/wire_check.hpp"
 
 namespace holdwatch::nodes::transport {
 
@@ -37,10 +38,14 @@ struct HandlerBase {
   virtual bool subscribeOn(lcm::LCM& lcm) = 0;
 };
 
+// Subscribed raw, not through lcm-gen's typed handler: lcm-gen's decode sizes each array from
+// the count on the wire before it looks at the bytes that follow, so the bytes are walked by
+// the .lcm definition first (wire_check.hpp). The typed handler would also drop a message of
+// another type (wrong fingerprint) with only a line on stderr; here it is counted.
 template <class M, class Wire>
 struct Handler final : HandlerBase {
-  Handler(std::string t, Qos q, Callback<M> c, std::uint64_t* d, std::uint64_t* r)
-      : topic(std::move(t)), qos(q), cb(std::move(c)), delivered(d), rejected(r) {}
+  Handler(std::string t, Qos q, Callback<M> c, std::uint64_t* d, std::function<void(std::string)> r)
+      : topic(std::move(t)), qos(q), cb(std::move(c)), delivered(d), reject(std::move(r)) {}
   bool subscribeOn(lcm::LCM& lcm) override {
     // The channel is a regular expression to LCM; validated topic names have no metacharacters.
     lcm::Subscription* sub = lcm.subscribe(topic, &Handler::handle, this);
@@ -48,12 +53,24 @@ struct Handler final : HandlerBase {
     sub->setQueueCapacity(qos == Qos::kReliable ? 100000 : 10);
     return true;
   }
-  void handle(const lcm::ReceiveBuffer*, const std::string&, const Wire* wire) {
+  void handle(const lcm::ReceiveBuffer* buffer, const std::string&) {
+    const auto* data = static_cast<const std::uint8_t*>(buffer->data);
+    const std::size_t size = buffer->data_size;
+    std::string problem = lcmWireProblem(Wire::getTypeName(), data, size);
+    Wire wire;
+    if (problem.empty() && wire.decode(buffer->data, 0, static_cast<int>(size)) < 0) {
+      problem = std::string("not a ") + Wire::getTypeName() + " (fingerprint or length)";
+    }
     M m;
-    try {
-      m = LcmConverter::fromMessage(*wire);
-    } catch (const std::invalid_argument&) {
-      ++*rejected;
+    if (problem.empty()) {
+      try {
+        m = LcmConverter::fromMessage(wire);
+      } catch (const std::invalid_argument& e) {
+        problem = e.what();
+      }
+    }
+    if (!problem.empty()) {
+      reject(topic + ": " + problem);
       return;
     }
     ++*delivered;
@@ -63,7 +80,7 @@ struct Handler final : HandlerBase {
   Qos qos;
   Callback<M> cb;
   std::uint64_t* delivered;
-  std::uint64_t* rejected;
+  std::function<void(std::string)> reject;
 };
 
 using SteadyClock = std::chrono::steady_clock;
@@ -202,8 +219,13 @@ void LcmTransport::publishT(const std::string& topic, Qos, const M& m) {
 template <class M>
 void LcmTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb) {
   using Wire = decltype(LcmConverter::toMessage(std::declval<const M&>()));
+  Impl* impl = impl_.get();
   auto handler = std::make_unique<Handler<M, Wire>>(
-      topic, qos, std::move(cb), &impl_->stats.delivered, &impl_->stats.rejected);
+      topic, qos, std::move(cb), &impl_->stats.delivered, [impl](std::string why) {
+        std::lock_guard<std::mutex> lock(impl->health_mutex);
+        ++impl->stats.rejected;
+        impl->stats.last_rejection = std::move(why);
+      });
   // Offline, the subscription is made with the next connection.
   if (impl_->check() && !handler->subscribeOn(*impl_->lcm)) {
     throw std::runtime_error("LCM could not subscribe to '" + topic + "'");
@@ -238,6 +260,7 @@ TransportHealth LcmTransport::health() const {
 }
 
 TransportStats LcmTransport::stats() const {
+  std::lock_guard<std::mutex> lock(impl_->health_mutex);
   return impl_->stats;
 }
 

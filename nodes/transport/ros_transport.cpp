@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "nodes/transport/ros_converters.hpp"
+#include "nodes/transport/wire_check.hpp"
 
 namespace holdwatch::nodes::transport {
 
@@ -49,6 +50,40 @@ void initRosOnce(const RosOptions& options) {
   ros::init(remappings, options.node_name, ros::init_options::NoSigintHandler);
   g_master_uri = uri;
 }
+
+// roscpp's deserializer sizes each array from the count on the wire and allocates before it
+// looks at the bytes that follow; a damaged count from a remote publisher would become a huge
+// allocation in this node. The bytes are walked by the type's definition first
+// (wire_check.hpp), and a refused message never reaches roscpp's deserializer or the callback
+// (a null message is skipped by roscpp's subscription queue).
+template <class Wire>
+class CheckedCallbackHelper final
+    : public ros::SubscriptionCallbackHelperT<const boost::shared_ptr<Wire const>&> {
+ public:
+  using Base = ros::SubscriptionCallbackHelperT<const boost::shared_ptr<Wire const>&>;
+  CheckedCallbackHelper(const typename Base::Callback& callback, std::string topic,
+                        std::function<void(std::string)> reject)
+      : Base(callback), topic_(std::move(topic)), reject_(std::move(reject)) {}
+
+  ros::VoidConstPtr deserialize(const ros::SubscriptionCallbackHelperDeserializeParams& params) override {
+    std::string problem = rosWireProblem(ros::message_traits::datatype<Wire>(),
+                                         ros::message_traits::definition<Wire>(), params.buffer,
+                                         params.length);
+    if (problem.empty()) {
+      try {
+        return Base::deserialize(params);
+      } catch (const std::exception& e) {
+        problem = e.what();
+      }
+    }
+    reject_(topic_ + ": " + problem);
+    return ros::VoidConstPtr();
+  }
+
+ private:
+  std::string topic_;
+  std::function<void(std::string)> reject_;
+};
 }  // namespace
 
 // The master is watched from a thread (ros::master::check() once a second). roscpp keeps the
@@ -67,12 +102,19 @@ struct RosTransport::Impl {
   std::vector<ros::Subscriber> subscribers;
   std::multimap<std::string, std::size_t> subscriber_of;  // topic -> index in subscribers
   std::atomic<std::uint64_t> published{0}, delivered{0}, rejected{0};
+  std::string last_rejection;  // guarded by mutex
+
+  void reject(std::string why) {
+    ++rejected;
+    std::lock_guard<std::mutex> lock(mutex);
+    last_rejection = std::move(why);
+  }
 
   struct Registration {
     bool publisher;
     std::string topic, datatype;
   };
-  std::mutex mutex;  // guards registrations, health, stop
+  std::mutex mutex;  // guards registrations, health, stop, last_rejection
   std::vector<Registration> registrations;
   TransportHealth health;
   bool stop = false;
@@ -217,12 +259,12 @@ void RosTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb)
   using Wire = decltype(RosConverter::toMessage(std::declval<const M&>()));
   Impl* impl = impl_.get();
   boost::function<void(const typename Wire::ConstPtr&)> f =
-      [impl, cb = std::move(cb)](const typename Wire::ConstPtr& wire) {
+      [impl, topic, cb = std::move(cb)](const typename Wire::ConstPtr& wire) {
         M m;
         try {
           m = RosConverter::fromMessage(*wire);
-        } catch (const std::invalid_argument&) {
-          ++impl->rejected;
+        } catch (const std::invalid_argument& e) {
+          impl->reject(topic + ": " + e.what());
           return;
         }
         ++impl->delivered;
@@ -230,6 +272,8 @@ void RosTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb)
       };
   ros::SubscribeOptions ops;
   ops.template init<Wire>(topic, queueSize(qos), f);
+  ops.helper = boost::make_shared<CheckedCallbackHelper<Wire>>(
+      f, topic, [impl](std::string why) { impl->reject(std::move(why)); });
   ops.callback_queue = &impl_->queue;
   ops.transport_hints = ros::TransportHints().tcpNoDelay();
   impl_->subscriber_of.emplace(topic, impl_->subscribers.size());
@@ -293,7 +337,9 @@ TransportHealth RosTransport::health() const {
 }
 
 TransportStats RosTransport::stats() const {
-  return {impl_->published.load(), impl_->delivered.load(), impl_->rejected.load()};
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return {impl_->published.load(), impl_->delivered.load(), impl_->rejected.load(),
+          impl_->last_rejection};
 }
 
 }  // namespace holdwatch::nodes::transport

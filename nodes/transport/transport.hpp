@@ -9,8 +9,9 @@
 //    time, in arrival order (in-process: publish order, then subscription order). The node owns
 //    its loop and decides when to spin; nothing runs behind its back.
 //  * A received message that cannot be converted (enum value out of range, inconsistent array
-//    lengths) is dropped and counted in stats().rejected; spin never throws because of remote
-//    data. Values are not judged here (NaN passes through): that is the node's job.
+//    lengths, bytes that do not hold what their array counts say) is dropped and counted in
+//    stats().rejected, with the reason in stats().last_rejection; spin never throws because of
+//    remote data. Values are not judged here (NaN passes through): that is the node's job.
 //  * Mistakes of the caller throw std::invalid_argument at once: a malformed topic name, the
 //    same topic used with two message types or two QoS profiles, or a message the wire format
 //    cannot carry (negative stamp, forecast arrays of unequal length; also counted as rejected).
@@ -91,6 +92,7 @@ struct TransportStats {
   std::uint64_t published = 0;  // messages handed to the middleware
   std::uint64_t delivered = 0;  // callbacks run
   std::uint64_t rejected = 0;   // refused on publish or dropped on receive (conversion failed)
+  std::string last_rejection;   // why the latest received message was dropped ("" if none was)
 };
 
 // The link to the middleware as this endpoint sees it (what the nodes report in /diagnostics).

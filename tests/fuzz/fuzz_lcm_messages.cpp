@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "nodes/bag/wire_check.hpp"
+#include "nodes/transport/wire_check.hpp"
 #include "nodes/transport/lcm_converters.hpp"
 
 namespace {
@@ -22,7 +22,7 @@ void decode(const std::uint8_t* data, std::size_t size) {
   const std::int64_t hash = L::getHash();
   for (int k = 0; k < 8; ++k) buf[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(static_cast<std::uint64_t>(hash) >> (56 - 8 * k));
   if (size) std::memcpy(buf.data() + 8, data, size);
-  if (!holdwatch::nodes::bag::lcmWireProblem(L::getTypeName(), buf.data(), buf.size()).empty()) return;
+  if (!holdwatch::nodes::transport::lcmWireProblem(L::getTypeName(), buf.data(), buf.size()).empty()) return;
   L m;
   // The check passed, so the decoder must accept the bytes.
   if (m.decode(buf.data(), 0, static_cast<int>(buf.size())) < 0) __builtin_trap();

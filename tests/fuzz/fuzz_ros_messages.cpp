@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "nodes/bag/wire_check.hpp"
+#include "nodes/transport/wire_check.hpp"
 #include "nodes/transport/ros_converters.hpp"
 
 namespace {
@@ -15,7 +15,7 @@ namespace tr = holdwatch::nodes::transport;
 
 template <class Ros>
 void decode(const std::uint8_t* data, std::size_t size) {
-  const std::string problem = holdwatch::nodes::bag::rosWireProblem(
+  const std::string problem = holdwatch::nodes::transport::rosWireProblem(
       ros::message_traits::datatype<Ros>(), ros::message_traits::definition<Ros>(), data, size);
   if (!problem.empty()) return;
   Ros m;

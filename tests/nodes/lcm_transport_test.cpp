@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <lcm/lcm-cpp.hpp>
 
 #include "nodes/transport/lcm_converters.hpp"
 #include "pubsub_check.hpp"
@@ -121,4 +122,49 @@ TEST_F(LcmHubPubSub, ThousandImuMessagesArriveInOrder) {
   double seconds = 0;
   EXPECT_TRUE(ts::reliableImuStream(*transport_, launch_, 1000, &seconds));
   std::printf("lcm tcpq: 1000 IMU messages received in %.4f s\n", seconds);
+}
+
+// A remote publisher's damaged bytes: an array count the message cannot hold, and bytes of
+// another type on the channel. Both are refused before lcm-gen decodes them (no huge
+// allocation), counted with their reason, and the next good message still arrives.
+TEST_F(LcmHubPubSub, DamagedAndForeignBytesAreRefusedAndCounted) {
+  const std::string channel = "/test/raw_forecast";
+  std::vector<msg::CargoForecast> got;
+  transport_->subscribe<msg::CargoForecast>(channel, [&](const msg::CargoForecast& f) { got.push_back(f); });
+  lcm::LCM raw(hub_->url());
+  ASSERT_TRUE(raw.good());
+  auto wire = tr::LcmConverter::toMessage(sample<msg::CargoForecast>(2));
+  std::vector<std::uint8_t> good(static_cast<std::size_t>(wire.getEncodedSize()));
+  wire.encode(good.data(), 0, static_cast<int>(good.size()));
+  const auto publish = [&](const std::vector<std::uint8_t>& bytes) {
+    raw.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+  };
+  // Until the hub has both subscriptions, messages are not relayed.
+  for (int i = 0; i < 200 && got.empty(); ++i) {
+    publish(good);
+    transport_->spinFor(20ms);
+  }
+  ASSERT_FALSE(got.empty()) << "no message through the hub";
+  transport_->spinFor(100ms);
+  got.clear();
+  const std::uint64_t rejected_before = transport_->stats().rejected;
+
+  // n_times follows the fingerprint, the header (seq, stamp, frame_id) and the horizon.
+  std::vector<std::uint8_t> damaged = good;
+  const std::size_t at = 8 + 4 + 8 + 4 + wire.header.frame_id.size() + 1 + 8;
+  for (int k = 0; k < 4; ++k) damaged[at + static_cast<std::size_t>(k)] = 0x7f;
+  std::vector<std::uint8_t> foreign = good;
+  foreign[0] ^= 0xff;  // another type's fingerprint
+  publish(foreign);
+  publish(damaged);
+  publish(good);
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (got.empty() && std::chrono::steady_clock::now() < deadline) transport_->spinFor(20ms);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].times_s, sample<msg::CargoForecast>(2).times_s);
+  const tr::TransportStats s = transport_->stats();
+  EXPECT_EQ(s.rejected - rejected_before, 2u);
+  EXPECT_NE(s.last_rejection.find(channel), std::string::npos) << s.last_rejection;
+  EXPECT_NE(s.last_rejection.find("times: 2139062143 elements of double"), std::string::npos)
+      << s.last_rejection;
 }

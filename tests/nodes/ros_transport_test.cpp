@@ -4,15 +4,55 @@
 
 #include <gtest/gtest.h>
 #include <ros/init.h>
+#include <ros/node_handle.h>
 #include <ros/serialization.h>
 
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 #include "nodes/transport/ros_converters.hpp"
 #include "pubsub_check.hpp"
 #include "roundtrip.hpp"
 #include "servers.hpp"
+
+
+// Bytes published as they are under CargoForecast's type name and MD5: what a remote node with
+// a broken serializer (or a damaged link) would send.
+struct RawForecastBytes {
+  std::vector<std::uint8_t> bytes;
+};
+namespace ros {
+namespace message_traits {
+template <>
+struct MD5Sum<RawForecastBytes> {
+  static const char* value() { return MD5Sum<holdwatch_msgs::CargoForecast>::value(); }
+  static const char* value(const RawForecastBytes&) { return value(); }
+};
+template <>
+struct DataType<RawForecastBytes> {
+  static const char* value() { return DataType<holdwatch_msgs::CargoForecast>::value(); }
+  static const char* value(const RawForecastBytes&) { return value(); }
+};
+template <>
+struct Definition<RawForecastBytes> {
+  static const char* value() { return Definition<holdwatch_msgs::CargoForecast>::value(); }
+  static const char* value(const RawForecastBytes&) { return value(); }
+};
+}  // namespace message_traits
+namespace serialization {
+template <>
+struct Serializer<RawForecastBytes> {
+  template <typename Stream>
+  static void write(Stream& s, const RawForecastBytes& m) {
+    std::memcpy(s.advance(static_cast<std::uint32_t>(m.bytes.size())), m.bytes.data(), m.bytes.size());
+  }
+  static std::uint32_t serializedLength(const RawForecastBytes& m) {
+    return static_cast<std::uint32_t>(m.bytes.size());
+  }
+};
+}  // namespace serialization
+}  // namespace ros
 
 namespace msg = holdwatch::nodes::msg;
 namespace tr = holdwatch::nodes::transport;
@@ -117,6 +157,48 @@ TEST_F(RosPubSub, ThousandImuMessagesOnTheReliablePathArriveInOrder) {
   double seconds = 0;
   EXPECT_TRUE(ts::reliableImuStream(transport(), launch_, 1000, &seconds));
   std::printf("ros: 1000 IMU messages received in %.4f s\n", seconds);
+}
+
+// A remote publisher's damaged bytes (an array count the message cannot hold) are refused
+// before roscpp sizes the array from them, counted with their reason, and the next good message
+// still arrives.
+TEST_F(RosPubSub, DamagedBytesAreRefusedAndCounted) {
+  const std::string topic = "/test/raw_forecast";
+  std::vector<msg::CargoForecast> got;
+  transport().subscribe<msg::CargoForecast>(topic, [&](const msg::CargoForecast& f) { got.push_back(f); });
+  ros::NodeHandle nh;
+  ros::Publisher raw = nh.advertise<RawForecastBytes>(topic, 100);
+  const auto wire = tr::RosConverter::toMessage(sample<msg::CargoForecast>(2));
+  RawForecastBytes good;
+  good.bytes.resize(ros::serialization::serializationLength(wire));
+  ros::serialization::OStream os(good.bytes.data(), static_cast<std::uint32_t>(good.bytes.size()));
+  ros::serialization::serialize(os, wire);
+  for (int i = 0; i < 250 && got.empty(); ++i) {
+    raw.publish(good);
+    transport().spinFor(std::chrono::milliseconds(20));
+  }
+  ASSERT_FALSE(got.empty()) << "no message from the raw publisher";
+  transport().spinFor(std::chrono::milliseconds(100));
+  got.clear();
+  const std::uint64_t rejected_before = transport().stats().rejected;
+
+  RawForecastBytes damaged = good;  // the times count follows the header and the horizon
+  const std::size_t at = ros::serialization::serializationLength(wire.header) + 8;
+  const std::uint32_t huge = 0x7fffffffu;
+  std::memcpy(&damaged.bytes[at], &huge, 4);
+  raw.publish(damaged);
+  raw.publish(good);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (got.empty() && std::chrono::steady_clock::now() < deadline) {
+    transport().spinFor(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].times_s, sample<msg::CargoForecast>(2).times_s);
+  const tr::TransportStats s = transport().stats();
+  EXPECT_EQ(s.rejected - rejected_before, 1u);
+  EXPECT_NE(s.last_rejection.find(topic + ": times: 2147483647 elements of float64"), std::string::npos)
+      << s.last_rejection;
+  raw.shutdown();
 }
 
 TEST(RosTransport, RefusesToStartWithoutMaster) {

@@ -16,7 +16,7 @@
 #include "bag_test_util.hpp"
 #include "nodes/bag/bag_reader.hpp"
 #include "nodes/bag/rosbag_writer.hpp"
-#include "nodes/bag/wire_check.hpp"
+#include "nodes/transport/wire_check.hpp"
 #include "nodes/transport/ros_converters.hpp"
 #include "process.hpp"
 
@@ -36,7 +36,7 @@ std::vector<std::uint8_t> rosBytes(const Ros& m) {
 
 template <class Ros>
 std::string rosProblem(const std::vector<std::uint8_t>& bytes, std::size_t size) {
-  return b::rosWireProblem(ros::message_traits::datatype<Ros>(), ros::message_traits::definition<Ros>(),
+  return tr::rosWireProblem(ros::message_traits::datatype<Ros>(), ros::message_traits::definition<Ros>(),
                            bytes.data(), size);
 }
 
@@ -124,9 +124,9 @@ void expectLcmWholeAndCut(int i) {
   auto l = tr::LcmConverter::toMessage(ts::sample<Plain>(i));
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(l.getEncodedSize()));
   ASSERT_EQ(l.encode(bytes.data(), 0, l.getEncodedSize()), l.getEncodedSize());
-  EXPECT_EQ(b::lcmWireProblem(l.getTypeName(), bytes.data(), bytes.size()), "") << l.getTypeName() << " " << i;
+  EXPECT_EQ(tr::lcmWireProblem(l.getTypeName(), bytes.data(), bytes.size()), "") << l.getTypeName() << " " << i;
   for (std::size_t n = 0; n < bytes.size(); ++n) {
-    EXPECT_NE(b::lcmWireProblem(l.getTypeName(), bytes.data(), n), "") << l.getTypeName() << " cut to " << n;
+    EXPECT_NE(tr::lcmWireProblem(l.getTypeName(), bytes.data(), n), "") << l.getTypeName() << " cut to " << n;
   }
 }
 

@@ -1,4 +1,4 @@
-#include "nodes/bag/wire_check.hpp"
+#include "nodes/transport/wire_check.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace holdwatch::nodes::bag {
+namespace holdwatch::nodes::transport {
 
 namespace {
 
@@ -429,4 +429,4 @@ std::string lcmWireProblem(const std::string& type, const std::uint8_t* data, st
   return {};
 }
 
-}  // namespace holdwatch::nodes::bag
+}  // namespace holdwatch::nodes::transport

@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <string>
 
-namespace holdwatch::nodes::bag {
+namespace holdwatch::nodes::transport {
 
 // Empty when `data` is a ROS 1 serialization of `type` ("pkg/Name") that stays inside its
 // `size` bytes, else the reason, naming the field ("status[2].values: 4294967295 elements of
@@ -30,4 +30,4 @@ std::string rosWireProblem(const std::string& type, const std::string& definitio
 // its 8-byte fingerprint (not checked here).
 std::string lcmWireProblem(const std::string& type, const std::uint8_t* data, std::size_t size);
 
-}  // namespace holdwatch::nodes::bag
+}  // namespace holdwatch::nodes::transport

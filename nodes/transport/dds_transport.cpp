@@ -363,16 +363,12 @@ bool DdsTransport::waitForSubscribers(const std::string& topic, std::size_t coun
   if (it == impl_->writers.end()) {
     throw std::logic_error("waitForSubscribers: advertise '" + topic + "' first");
   }
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (true) {
+  fdds::DataWriter* writer = it->second;
+  return detail::pollUntil(timeout, [writer, count] {
     fdds::PublicationMatchedStatus status;
-    it->second->get_publication_matched_status(status);
-    if (status.current_count >= 0 && static_cast<std::size_t>(status.current_count) >= count) {
-      return true;
-    }
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+    writer->get_publication_matched_status(status);
+    return status.current_count >= 0 && static_cast<std::size_t>(status.current_count) >= count;
+  });
 }
 
 bool DdsTransport::waitForPublishers(const std::string& topic, std::size_t count,
@@ -381,19 +377,14 @@ bool DdsTransport::waitForPublishers(const std::string& topic, std::size_t count
   if (range.first == range.second) {
     throw std::logic_error("waitForPublishers: subscribe to '" + topic + "' first");
   }
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (true) {
-    bool all = true;
+  return detail::pollUntil(timeout, [range, count] {
     for (auto it = range.first; it != range.second; ++it) {
       fdds::SubscriptionMatchedStatus status;
       it->second->get_subscription_matched_status(status);
-      all = all && status.current_count >= 0 &&
-            static_cast<std::size_t>(status.current_count) >= count;
+      if (status.current_count < 0 || static_cast<std::size_t>(status.current_count) < count) return false;
     }
-    if (all) return true;
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+    return true;
+  });
 }
 
 TransportHealth DdsTransport::health() const {

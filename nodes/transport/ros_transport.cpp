@@ -305,12 +305,8 @@ bool RosTransport::waitForSubscribers(const std::string& topic, std::size_t coun
   if (it == impl_->publishers.end()) {
     throw std::logic_error("waitForSubscribers: advertise '" + topic + "' first");
   }
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (it->second.getNumSubscribers() < count) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
+  const ros::Publisher& publisher = it->second;
+  return detail::pollUntil(timeout, [&publisher, count] { return publisher.getNumSubscribers() >= count; });
 }
 
 bool RosTransport::waitForPublishers(const std::string& topic, std::size_t count,
@@ -319,16 +315,12 @@ bool RosTransport::waitForPublishers(const std::string& topic, std::size_t count
   if (range.first == range.second) {
     throw std::logic_error("waitForPublishers: subscribe to '" + topic + "' first");
   }
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (true) {
-    bool all = true;
+  return detail::pollUntil(timeout, [this, range, count] {
     for (auto it = range.first; it != range.second; ++it) {
-      all = all && impl_->subscribers[it->second].getNumPublishers() >= count;
+      if (impl_->subscribers[it->second].getNumPublishers() < count) return false;
     }
-    if (all) return true;
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+    return true;
+  });
 }
 
 TransportHealth RosTransport::health() const {

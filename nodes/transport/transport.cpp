@@ -1,6 +1,7 @@
 #include "nodes/transport/transport.hpp"
 
 #include <stdexcept>
+#include <thread>
 
 namespace holdwatch::nodes::transport {
 
@@ -101,6 +102,15 @@ void Transport::registerTopicType(const std::string& name, std::type_index type,
     throw std::invalid_argument("topic '" + name + "' is already used with QoS " +
                                 toString(it->second.qos) + ", not " + toString(qos));
   }
+}
+
+bool detail::pollUntil(std::chrono::nanoseconds timeout, const std::function<bool()>& done) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
 }
 
 }  // namespace holdwatch::nodes::transport

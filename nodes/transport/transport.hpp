@@ -111,6 +111,9 @@ template <class T>
 struct NonDeduced {
   using type = T;
 };
+// Checks `done` every 5 ms until it holds (true) or `timeout` has passed (false): the matching
+// waits of the transports whose middleware has no notification to block on.
+bool pollUntil(std::chrono::nanoseconds timeout, const std::function<bool()>& done);
 }  // namespace detail
 
 class Transport {

@@ -24,6 +24,11 @@ target_compile_definitions(holdwatch_test_pubsub PRIVATE
 add_dependencies(holdwatch_test_pubsub holdwatch_transport_peer)
 holdwatch_project_target(holdwatch_test_pubsub)
 
+# The middleware (server, observer, node options) of the tests that run node processes.
+add_library(holdwatch_test_node_middleware STATIC support/node_middleware.cpp)
+target_link_libraries(holdwatch_test_node_middleware PUBLIC holdwatch_test_support holdwatch_transport)
+holdwatch_project_target(holdwatch_test_node_middleware)
+
 function(holdwatch_nodes_test name)
   cmake_parse_arguments(T "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -73,14 +78,16 @@ holdwatch_nodes_test(test_nodes_apps SOURCES apps_test.cpp LIBS holdwatch_nodes)
 holdwatch_nodes_test(test_nodes_load SOURCES load_test.cpp LIBS holdwatch_nodes)
 foreach(backend ros lcm dds)
   if(TARGET holdwatch_transport_${backend})
-    holdwatch_nodes_test(test_nodes_processes_${backend} SERIAL SOURCES node_processes_test.cpp LIBS holdwatch_nodes)
+    holdwatch_nodes_test(test_nodes_processes_${backend} SERIAL SOURCES node_processes_test.cpp
+      LIBS holdwatch_nodes holdwatch_test_node_middleware)
     target_compile_definitions(test_nodes_processes_${backend} PRIVATE
       HOLDWATCH_TEST_TRANSPORT="${backend}"
       HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
       HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
     add_dependencies(test_nodes_processes_${backend} holdwatch_simulator_node holdwatch_predictor_node)
     # The middleware going away and coming back during a run (tests/nodes/transport_faults_test.cpp).
-    holdwatch_nodes_test(test_nodes_faults_${backend} SERIAL SOURCES transport_faults_test.cpp LIBS holdwatch_nodes)
+    holdwatch_nodes_test(test_nodes_faults_${backend} SERIAL SOURCES transport_faults_test.cpp
+      LIBS holdwatch_nodes holdwatch_test_node_middleware)
     target_compile_definitions(test_nodes_faults_${backend} PRIVATE
       HOLDWATCH_TEST_TRANSPORT="${backend}"
       HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"

@@ -30,6 +30,7 @@
 #include "nodes/voyage.hpp"
 #include "process.hpp"
 #include "scene/scene.hpp"
+#include "node_middleware.hpp"
 #include "servers.hpp"
 
 namespace msg = holdwatch::nodes::msg;
@@ -43,33 +44,8 @@ const std::string kTransport = HOLDWATCH_TEST_TRANSPORT;
 const std::string kScene = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes/t1_small_voyage.yaml";
 
 // Servers and the observer endpoint of this test process (one ROS node per process).
-struct Middleware {
-  std::unique_ptr<ts::RosCore> core;
-  std::unique_ptr<ts::LcmHub> hub;
-  std::unique_ptr<tr::Transport> observer;
-  std::vector<std::string> args;  // transport options for the node processes
-  std::map<std::string, std::string> env;
-
-  Middleware() {
-    tr::TransportOptions o;
-    if (kTransport == "ros") {
-      core = std::make_unique<ts::RosCore>();
-      core->exportToThisProcess();
-      o.ros.node_name = "holdwatch_test_observer";
-      o.ros.master_uri = core->masterUri();
-      args = {"--transport", "ros", "--ros-master", core->masterUri()};
-      env = core->env();
-    } else if (kTransport == "lcm") {
-      hub = std::make_unique<ts::LcmHub>();
-      o.lcm.url = hub->url();
-      args = {"--transport", "lcm", "--lcm-url", hub->url()};
-    } else {
-      o.dds.domain_id = 100 + static_cast<int>(getpid() % 100);
-      o.dds.participant_name = "holdwatch_test_observer";
-      args = {"--transport", "dds", "--dds-domain", std::to_string(o.dds.domain_id)};
-    }
-    observer = tr::makeTransport(kTransport, o);
-  }
+struct Middleware : ts::NodeMiddleware {
+  Middleware() : ts::NodeMiddleware(kTransport, "holdwatch_test_observer") {}
 };
 
 struct Observed {
@@ -101,10 +77,7 @@ void observe(tr::Transport& t, Observed& o) {
 }
 
 std::string value_of(const msg::DiagnosticArray& d, const std::string& key) {
-  for (const msg::KeyValue& kv : d.status.at(0).values) {
-    if (kv.key == key) return kv.value;
-  }
-  return "(missing " + key + ")";
+  return ts::diagnosticValue(d, key);
 }
 
 template <class T>

@@ -28,6 +28,7 @@
 
 #include "nodes/transport/transport_factory.hpp"
 #include "process.hpp"
+#include "node_middleware.hpp"
 #include "servers.hpp"
 
 namespace msg = holdwatch::nodes::msg;
@@ -41,10 +42,7 @@ const std::string kScene =
     std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes/t1_small_voyage.yaml";
 
 std::string value_of(const msg::DiagnosticArray& d, const std::string& key) {
-  for (const msg::KeyValue& kv : d.status.at(0).values) {
-    if (kv.key == key) return kv.value;
-  }
-  return "";
+  return ts::diagnosticValue(d, key);
 }
 
 long number_of(const msg::DiagnosticArray& d, const std::string& key) {
@@ -52,35 +50,12 @@ long number_of(const msg::DiagnosticArray& d, const std::string& key) {
   return v.empty() ? -1 : std::stol(v);
 }
 
-struct FaultRun {
-  std::unique_ptr<ts::RosCore> core;
-  std::unique_ptr<ts::LcmHub> hub;
-  std::unique_ptr<tr::Transport> observer;
-  std::vector<std::string> args;
-  std::map<std::string, std::string> env;
+struct FaultRun : ts::NodeMiddleware {
   std::vector<msg::DiagnosticArray> predictor_diagnostics;
   std::vector<msg::CargoState> states;
   ts::TempDir logs;
 
-  FaultRun() {
-    tr::TransportOptions o;
-    if (kTransport == "ros") {
-      core = std::make_unique<ts::RosCore>();
-      core->exportToThisProcess();
-      o.ros.node_name = "holdwatch_fault_observer";
-      o.ros.master_uri = core->masterUri();
-      args = {"--transport", "ros", "--ros-master", core->masterUri()};
-      env = core->env();
-    } else if (kTransport == "lcm") {
-      hub = std::make_unique<ts::LcmHub>();
-      o.lcm.url = hub->url();
-      args = {"--transport", "lcm", "--lcm-url", hub->url()};
-    } else {
-      o.dds.domain_id = 100 + static_cast<int>(getpid() % 100);
-      o.dds.participant_name = "holdwatch_fault_observer";
-      args = {"--transport", "dds", "--dds-domain", std::to_string(o.dds.domain_id)};
-    }
-    observer = tr::makeTransport(kTransport, o);
+  FaultRun() : ts::NodeMiddleware(kTransport, "holdwatch_fault_observer") {
     observer->subscribe(tr::topics::diagnostics(), [this](const msg::DiagnosticArray& m) {
       if (!m.status.empty() && m.status[0].hardware_id == "predictor")
         predictor_diagnostics.push_back(m);

@@ -5,14 +5,25 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace holdwatch::cli {
 namespace {
 
+// Under AddressSanitizer resident memory is not the program's: freed blocks wait in ASan's
+// quarantine (up to 256 MB) before reuse, so it grows for minutes by design. There the flat-memory
+// check is left to LeakSanitizer at exit (scripts/test.sh --sanitize), the rest still holds.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+constexpr long kRssToleranceKb = kAddressSanitizer ? std::numeric_limits<long>::max() : 4096;
+
 TEST(Soak, TenMinutesOfT1KeepMemoryFlatAndTheBookkeepingExact) {
   const scene::Scene s = scene::load_scene(std::string(HOLDWATCH_SOURCE_DIR) +
                                            "/launch_configs/scenes/t1_small_voyage.yaml");
-  const SoakResult r = run_soak(s, 600.0, 60.0, 4096, false);
+  const SoakResult r = run_soak(s, 600.0, 60.0, kRssToleranceKb, false);
   for (const SoakCheck& c : r.checks) EXPECT_TRUE(c.ok) << c.name << ": " << c.detail;
   EXPECT_TRUE(r.all_ok());
   ASSERT_GE(r.samples.size(), 11u);
@@ -25,7 +36,7 @@ TEST(Soak, TenMinutesOfT1KeepMemoryFlatAndTheBookkeepingExact) {
   // The sensor-1 dropout (5 s to 40 s) raised the lost-sensor caution, which has long cleared.
   for (const std::string& w : r.active_warnings)
     EXPECT_EQ(w.find("SENSOR LOST"), std::string::npos) << w;
-  EXPECT_LE(r.rss_growth_kb, 4096);
+  EXPECT_LE(r.rss_growth_kb, kRssToleranceKb);
 }
 
 }  // namespace

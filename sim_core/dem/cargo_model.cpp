@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -48,6 +49,60 @@ void carry_history(const int* partner, ContactHistory* hist, int begin, int end,
     const int j = partner[k];
     while (old_k < old_end && old_partner[old_k] < j) ++old_k;
     hist[k] = (old_k < old_end && old_partner[old_k] == j) ? old_hist[old_k] : ContactHistory{};
+  }
+}
+
+// Also compiled for AVX2, chosen at load time where the CPU has it (one 4-double vector per
+// entry); no FMA contraction in ISO C++ mode, so both versions give the same bits.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define HOLDWATCH_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HOLDWATCH_VECTOR_CLONES
+#endif
+
+// Particle stress sums from the entries' F x n (ContactStress), compression positive: minus
+// (force on the particle) x (branch vector). Disk i's branch vector is l_i n, disk j feels -F
+// at -l_j n: the same F x n, each scaled by its own lever, r minus half the overlap. Each disk
+// gathers the entries of its own list and those that name it (rev_*), so that nothing is
+// read-modify-written; an entry that is not touching counts zero (its stored values are an
+// earlier contact's, finite). Overwrites the sums.
+HOLDWATCH_VECTOR_CLONES void sum_contact_stress(
+    std::size_t n, const double* __restrict rad, const int* __restrict start,
+    const int* __restrict rev_start, const int* __restrict rev_k,
+    const ContactHistory* __restrict hist, const ContactStress* __restrict cstress,
+    double* __restrict s_yy, double* __restrict s_zz, double* __restrict s_yz) {
+  // A 4-double vector (GCC's vector extension: two SSE2 registers, or one AVX2 register).
+  typedef double Lanes __attribute__((vector_size(32)));
+  static_assert(sizeof(ContactStress) == sizeof(Lanes), "ContactStress is four doubles");
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ri = rad[i];
+    // yy, zz, yz and a lane that only fills the vector; four sums, so that the additions do not
+    // wait for each other.
+    Lanes acc[4] = {};
+    const auto add = [&](Lanes& a, int k) {
+      Lanes v;
+      std::memcpy(&v, &cstress[k], sizeof v);
+      const double l = hist[k].touching ? ri - v[3] : 0.0;
+      a -= l * v;
+    };
+    int k = start[i];
+    const int end = start[i + 1];
+    for (; k + 1 < end; k += 2) {
+      add(acc[0], k);
+      add(acc[1], k + 1);
+    }
+    if (k < end) add(acc[0], k);
+    int q = rev_start[i];
+    const int rev_end = rev_start[i + 1];
+    for (; q + 1 < rev_end; q += 2) {
+      add(acc[2], rev_k[q]);
+      add(acc[3], rev_k[q + 1]);
+    }
+    if (q < rev_end) add(acc[2], rev_k[q]);
+    const Lanes sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    s_yy[i] = sum[0];
+    s_zz[i] = sum[1];
+    s_yz[i] = sum[2];
   }
 }
 
@@ -216,6 +271,10 @@ void CargoModel::build_cells() {
   pair_j_old_.assign(capacity, 0);
   pair_hist_.assign(capacity, {});
   pair_hist_old_.assign(capacity, {});
+  pair_stress_.clear();
+  pair_rev_k_.clear();
+  pair_const_.clear();
+  if (with_stress_) allocate_stress();
   // A disk can touch at most a few wall features (a corner: two segments and one vertex).
   const std::size_t wall_capacity = n * 4;
   wall_k_.assign(wall_capacity, 0);
@@ -343,6 +402,8 @@ void CargoModel::rebuild_neighbours() {
   }
   pair_start_[n] = static_cast<int>(count);
   pair_count_ = count;
+  if (!pair_rev_k_.empty()) build_reverse_index();
+  if (radii_vary_) refresh_pair_constants();
 
   const std::size_t wall_capacity = wall_k_.size();
   std::size_t wcount = 0;
@@ -449,11 +510,6 @@ void CargoModel::stage_body_forces() {
   } else {
     for (std::size_t i = 0; i < n; ++i) tq[i] = minus_alpha / inv_i[i];
   }
-  if (stress_now_) {
-    std::fill(p_.stress_yy.begin(), p_.stress_yy.end(), 0.0);
-    std::fill(p_.stress_zz.begin(), p_.stress_zz.end(), 0.0);
-    std::fill(p_.stress_yz.begin(), p_.stress_yz.end(), 0.0);
-  }
 }
 
 template <bool kRolling, bool kStress>
@@ -486,9 +542,9 @@ void CargoModel::stage_pair_contacts() {
   const int* __restrict start = pair_start_.data();
   const int* __restrict pj = pair_j_.data();
   ContactHistory* __restrict hist = pair_hist_.data();
-  double* __restrict s_yy = p_.stress_yy.data();
-  double* __restrict s_zz = p_.stress_zz.data();
-  double* __restrict s_yz = p_.stress_yz.data();
+  // Stress steps store each entry's F x n; sum_pair_stress() reduces them per disk afterwards,
+  // so that this loop does no scattered read-modify-write beyond the forces.
+  ContactStress* __restrict cstress = kStress ? pair_stress_.data() : nullptr;
 
   // Pair constants of two disks with the radius and mass of disk 0 (every pair of a monodisperse
   // bed), computed once here with exactly the operations of the general case below, so that a
@@ -503,6 +559,10 @@ void CargoModel::stage_pair_contacts() {
   const double rr0 = r0 * r0 / rsum0;
   const double kr0 = ks0 * rr0 * rr0;
   const double two_rmin0 = 2.0 * std::min(r0, r0);
+  // Once a process has changed the radii (liquefaction) few pairs match disk 0: the entries
+  // then carry their constants, computed when radii change or the lists are rebuilt.
+  const bool radii_vary = radii_vary_;
+  const PairConstants* __restrict pconst = radii_vary ? pair_const_.data() : nullptr;
   // max_overlap needs overlap / (2 r_min) only when it may exceed the running maximum: the
   // product test below is conservative by 1e-12 (far above rounding), so the result is exact.
   constexpr double kBelowOne = 1.0 - 1e-12;
@@ -516,14 +576,6 @@ void CargoModel::stage_pair_contacts() {
     const double muri = kRolling ? mur[i] : 0.0;
     const bool i_like0 = ri == r0 && mi == m0;
     double fyi = 0, fzi = 0, ti = 0;
-    // Disk i's stress sums (only pairs with i < j wrote them so far) stay in registers over its
-    // list.
-    double syyi = 0, szzi = 0, syzi = 0;
-    if constexpr (kStress) {
-      syyi = s_yy[i];
-      szzi = s_zz[i];
-      syzi = s_yz[i];
-    }
     const int end = start[i + 1];
     for (int k = start[i]; k < end; ++k) {
       const int j = pj[k];
@@ -538,7 +590,18 @@ void CargoModel::stage_pair_contacts() {
       }
       const double mj = mass[j];
       double kn, ks, cn, cs, rr = 0, kr = 0, two_rmin;
-      if (i_like0 && rj == r0 && mj == m0) {
+      if (radii_vary) {
+        const PairConstants& c = pconst[k];
+        kn = c.kn;
+        ks = kn * inv_kappa;
+        cn = c.cn;
+        cs = c.cs;
+        if constexpr (kRolling) {
+          rr = c.rr;
+          kr = ks * rr * rr;
+        }
+        two_rmin = 2.0 * std::min(ri, rj);
+      } else if (i_like0 && rj == r0 && mj == m0) {
         kn = kn0;
         ks = ks0;
         cn = cn0;
@@ -612,16 +675,8 @@ void CargoModel::stage_pair_contacts() {
         tq[j] -= mr;
       }
       if constexpr (kStress) {
-        // Compression positive: minus (force on the particle) x (branch vector). Disk j feels -F
-        // at the branch vector -lj n: the same F x n, scaled by its own lever, so the tensor
-        // F x n (symmetric part) is formed once for both.
-        const double pyy = Fy * ny, pzz = Fz * nz, pyz = 0.5 * (Fy * nz + Fz * ny);
-        syyi -= li * pyy;
-        szzi -= li * pzz;
-        syzi -= li * pyz;
-        s_yy[j] -= lj * pyy;
-        s_zz[j] -= lj * pzz;
-        s_yz[j] -= lj * pyz;
+        // F x n (symmetric part), formed once for both disks (sum_pair_stress()).
+        cstress[k] = {Fy * ny, Fz * nz, 0.5 * (Fy * nz + Fz * ny), 0.5 * overlap};
       }
       ++active;
       if (overlap > max_overlap * two_rmin * kBelowOne) {
@@ -632,14 +687,62 @@ void CargoModel::stage_pair_contacts() {
     fy[i] += fyi;
     fz[i] += fzi;
     tq[i] += ti;
-    if constexpr (kStress) {
-      s_yy[i] = syyi;
-      s_zz[i] = szzi;
-      s_yz[i] = syzi;
-    }
   }
   active_contacts_ = active;
   max_overlap_ = max_overlap;
+  if constexpr (kStress) sum_pair_stress();
+}
+
+void CargoModel::sum_pair_stress() {
+  sum_contact_stress(p_.size(), p_.radius.data(), pair_start_.data(), pair_rev_start_.data(),
+                     pair_rev_k_.data(), pair_hist_.data(), pair_stress_.data(),
+                     p_.stress_yy.data(), p_.stress_zz.data(), p_.stress_yz.data());
+}
+
+void CargoModel::build_reverse_index() {
+  // Entries by their partner j (a counting sort of the list), for sum_pair_stress()'s gather.
+  const std::size_t n = p_.size();
+  int* rev_start = pair_rev_start_.data();
+  int* cursor = rev_cursor_.data();
+  std::fill(rev_start, rev_start + n + 1, 0);
+  for (std::size_t k = 0; k < pair_count_; ++k) ++rev_start[pair_j_[k] + 1];
+  for (std::size_t i = 0; i < n; ++i) rev_start[i + 1] += rev_start[i];
+  std::copy(rev_start, rev_start + n, cursor);
+  for (std::size_t k = 0; k < pair_count_; ++k) pair_rev_k_[cursor[pair_j_[k]]++] = static_cast<int>(k);
+}
+
+void CargoModel::refresh_pair_constants() {
+  // The general case of stage_pair_contacts() with one division by r_i + r_j and
+  // sqrt(mc ks) = sqrt(mc kn) sqrt(1/kappa) (the same formulas, rounded in another order).
+  const ContactDef& cd = scene_.contact;
+  const double E_t = 2.0 * scene_.thickness * cd.effective_modulus;
+  const double beta_n2 = 2.0 * cd.damping_normal;
+  const double beta_s2_root = 2.0 * cd.damping_shear * std::sqrt(inv_kappa_);
+  const std::size_t n = p_.size();
+  const double* __restrict rad = p_.radius.data();
+  const double* __restrict mass = p_.mass.data();
+  const int* __restrict pj = pair_j_.data();
+  PairConstants* __restrict pc = pair_const_.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ri = rad[i], mi = mass[i];
+    for (int k = pair_start_[i], end = pair_start_[i + 1]; k < end; ++k) {
+      const int j = pj[k];
+      const double rj = rad[j], mj = mass[j];
+      const double inv_rsum = 1.0 / (ri + rj);
+      const double kn = E_t * (std::min(ri, rj) * inv_rsum);
+      const double root = std::sqrt(mi * mj / (mi + mj) * kn);
+      pc[k] = {kn, beta_n2 * root, beta_s2_root * root, ri * rj * inv_rsum};
+    }
+  }
+}
+
+void CargoModel::allocate_stress() {
+  for (auto* v : {&p_.stress_yy, &p_.stress_zz, &p_.stress_yz}) v->assign(p_.size(), 0.0);
+  pair_stress_.assign(pair_j_.size(), ContactStress{});
+  pair_rev_start_.assign(p_.size() + 1, 0);
+  pair_rev_k_.assign(pair_j_.size(), 0);
+  rev_cursor_.assign(p_.size(), 0);
+  build_reverse_index();
 }
 
 template <bool kRolling, bool kStress>
@@ -805,8 +908,10 @@ void CargoModel::attach_process(std::unique_ptr<ParticleProcess> process, int in
   if (interval_steps < 1) throw std::invalid_argument("process interval must be >= 1 step");
   if (!with_stress_) {
     with_stress_ = true;
-    for (auto* v : {&p_.stress_yy, &p_.stress_zz, &p_.stress_yz}) v->assign(p_.size(), 0.0);
+    allocate_stress();
   }
+  // The process may change radii (radii_adjusted()) from inside a step.
+  if (pair_const_.size() != pair_j_.size()) pair_const_.assign(pair_j_.size(), PairConstants{});
   process_ = ProcessHandle(std::move(process));
   process_interval_ = interval_steps;
   steps_since_process_ = 0;
@@ -936,6 +1041,10 @@ void CargoModel::radii_adjusted() {
   }
   limits_ = limits;
   radii_grown_ = true;
+  radii_vary_ = true;
+  // Allocated here only outside a step: a process that changes radii was attached before.
+  if (pair_const_.size() != pair_j_.size()) pair_const_.assign(pair_j_.size(), PairConstants{});
+  refresh_pair_constants();
 }
 
 void CargoModel::radii_changed() {

@@ -57,6 +57,21 @@ struct ContactHistory {
   std::uint8_t touching = 0;  ///< 1 while the contact is active
 };
 
+/// A pair contact's share of the particle stress on the steps that sum it: the symmetric part
+/// of F ⊗ n (yy, zz, (yz + zy)/2) [N] and half the overlap [m]; zero for a list entry that is
+/// not touching. Disk i's lever is r_i minus half the overlap, disk j's r_j minus it.
+struct ContactStress {
+  double yy = 0, zz = 0, yz = 0;
+  double half_overlap = 0;
+};
+
+/// Constants of a pair contact that depend on the two radii and masses only, kept per list
+/// entry once a process changes radii (the monodisperse shortcut then no longer applies).
+struct PairConstants {
+  double kn = 0, cn = 0, cs = 0;  ///< normal stiffness [N/m], normal and shear damping [N s/m]
+  double rr = 0;                  ///< rolling radius r_i r_j / (r_i + r_j) [m]
+};
+
 /// What the caller reads after a step or over an output interval.
 struct CargoObservables {
   double time = 0;                 ///< [s]
@@ -210,6 +225,10 @@ class CargoModel {
   void stage_pair_contacts();
   template <bool kRolling, bool kStress>
   void stage_wall_contacts();
+  void sum_pair_stress();
+  void allocate_stress();
+  void refresh_pair_constants();
+  void build_reverse_index();
   void stage_kick();
   void settle();
 
@@ -240,10 +259,17 @@ class CargoModel {
   std::vector<double> y_ref_, z_ref_;  ///< positions at the last rebuild
   std::vector<double> r_ref_;          ///< radii at the last rebuild
   bool radii_grown_ = false;           ///< radii_adjusted() since the last rebuild
+  bool radii_vary_ = false;            ///< radii_adjusted() was ever called (radii not the fill's)
   std::vector<int> pair_start_, pair_j_;
   std::vector<ContactHistory> pair_hist_;
   std::vector<int> pair_start_old_, pair_j_old_;
   std::vector<ContactHistory> pair_hist_old_;
+  /// Per list entry, on the steps that sum particle stress (empty without particle stress).
+  std::vector<ContactStress> pair_stress_;
+  /// For disk i, the entries of lower disks' lists that name it (CSR), with particle stress.
+  std::vector<int> pair_rev_start_, pair_rev_k_, rev_cursor_;
+  /// Per list entry once radii vary (radii_vary_), refreshed when radii change or lists rebuild.
+  std::vector<PairConstants> pair_const_;
   std::size_t pair_count_ = 0;
   std::vector<int> wall_start_, wall_k_;
   std::vector<ContactHistory> wall_hist_;

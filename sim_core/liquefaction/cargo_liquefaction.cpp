@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -31,8 +32,16 @@ void require(bool ok, const std::string& message) {
 // Pass 1 of update() (design note, items 1-3), a function of its own so that the compiler
 // takes the arrays as unaliased (restrict on parameters) and vectorises the loop. Without
 // cohesion η_y = η p/(p + 0) is η itself, without the division.
+// Both passes are also compiled for AVX2 (4 doubles a vector), chosen at load time where the CPU
+// has it; no FMA contraction (ISO C++ mode), so both versions give the same bits.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define HOLDWATCH_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HOLDWATCH_VECTOR_CLONES
+#endif
+
 template <bool kCohesion>
-void filter_stress_pass(std::size_t n, double weight, double area_factor, double min_p,
+HOLDWATCH_VECTOR_CLONES void filter_stress_pass(std::size_t n, double weight, double area_factor, double min_p,
                         double shift, const double* __restrict radius,
                         const double* __restrict s_yy, const double* __restrict s_zz,
                         const double* __restrict s_yz, const double* __restrict e,
@@ -65,6 +74,83 @@ void filter_stress_pass(std::size_t n, double weight, double area_factor, double
       eta_y_out[i] = eta;
     }
     path_out[i] = std::sqrt(da * da + db * db);
+  }
+}
+
+// Constants of steady_flow_pass().
+struct SteadyFlowConstants {
+  double peak_test, sin_peak, tolerance, dilatancy;
+  double min_p, p_a, shear_scale, bulk_scale;  // G = shear_scale sqrt(p/P_A), K_B likewise
+  double s_sat, saturation_step;
+};
+
+// Pass 2 of update() for every particle, branch-free so that it vectorises: update()'s branch
+// for a particle in steady flow on the peak envelope (the surface already at the peak, still
+// loading, design note item 5), written on the arrays, with apply_dilation()'s two cases as
+// selects; every other particle keeps its state here. G and K_B share (p'/P_A)^0.5 (both
+// exponents 0.5; the caller checks). attention[i] = 1 for a particle that the scalar pass
+// must see: one that moves (update() would change it) and takes another branch of update(),
+// reaches S_sat for the first time, or whose friction is due for rewriting.
+// The saturation, void ratio and excess pore pressure are read from *_in and written to
+// *_out (other arrays: a select that may keep the old value would otherwise become a
+// conditional store, which does not vectorise).
+HOLDWATCH_VECTOR_CLONES __attribute__((noinline)) void steady_flow_pass(
+    std::size_t n, SteadyFlowConstants c, const double* __restrict eta_y,
+    const double* __restrict mob, const std::int32_t* __restrict direction,
+    const double* __restrict p_eff, const double* __restrict path,
+    const double* __restrict liquefied_at, const double* __restrict friction_saturation,
+    double* __restrict plastic_shear, double* __restrict plastic_volumetric,
+    double* __restrict dilative, double* __restrict loading_dilation,
+    const double* __restrict sat_in, const double* __restrict e_in,
+    const double* __restrict u_in, double* __restrict sat_out, double* __restrict e_out,
+    double* __restrict u_out, double* __restrict attention) {
+  constexpr double kCavitationExcessPressure = -kAtmosphericPressure;
+  const double peak_test = c.peak_test, sin_peak = c.sin_peak, tolerance = c.tolerance;
+  const double dilatancy = c.dilatancy, min_p = c.min_p, inv_p_a = 1.0 / c.p_a;
+  const double bulk_scale = c.bulk_scale;
+  const double inv_shear_scale = 1.0 / c.shear_scale, inv_bulk_scale = 1.0 / c.bulk_scale;
+  const double s_sat = c.s_sat, saturation_step = c.saturation_step;
+  // Conditions are 1/0 doubles combined by products and maxima, and every branch's value is
+  // computed and selected: one vector type and no control flow in the loop.
+  const auto flag = [](bool b) { return b ? 1.0 : 0.0; };
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ey = eta_y[i], m = mob[i], dir = direction[i], pe = p_eff[i];
+    const double sat = sat_in[i], e = e_in[i], u = u_in[i];
+    const double liquefied_before = flag(liquefied_at[i] >= 0.0);
+    const double on_peak = flag(ey >= peak_test);
+    const double moves = std::max(std::max(flag(ey > m), on_peak), flag(ey < m - tolerance));
+    const double steady = on_peak * flag(m >= sin_peak) * flag(dir == 1.0);
+    // G = shear_scale root and K_B = bulk_scale root: one division by root serves both.
+    const double root = std::sqrt(std::max(pe, min_p) * inv_p_a);
+    const double inv_root = 1.0 / root;
+    const double strain = path[i] * inv_root * inv_shear_scale;
+    const double flow = steady != 0.0 ? strain : 0.0;
+    const double dilation = dilatancy * flow;
+    plastic_shear[i] += flow;
+    plastic_volumetric[i] -= dilation;
+    dilative[i] += dilation;
+    loading_dilation[i] += dilation;
+    // apply_dilation(): a saturated particle's water takes the dilation as tension down to
+    // cavitation; the rest opens the pores.
+    const double k = bulk_scale * root;
+    const double headroom = u - kCavitationExcessPressure;
+    const double beyond = dilation - headroom * inv_root * inv_bulk_scale;
+    const double saturated = flag(sat >= s_sat);
+    const double dilates = flag(dilation > 0.0);
+    const double absorbed = saturated * flag(k * dilation <= headroom);
+    const double remaining = saturated != 0.0 ? beyond : dilation;
+    const double opens = dilates * (1.0 - absorbed) * flag(remaining > 0.0);
+    const double e_new = e + (1.0 + e) * remaining;
+    const double sat_opened = sat * (e / e_new);
+    const double sat_new = opens != 0.0 ? sat_opened : sat;
+    sat_out[i] = sat_new;
+    e_out[i] = opens != 0.0 ? e_new : e;
+    const double u_absorbed = u - k * dilation;
+    const double u_kept = opens != 0.0 ? 0.0 : u;
+    u_out[i] = dilates * absorbed != 0.0 ? u_absorbed : u_kept;
+    const double first_saturation = flag(sat_new >= s_sat) * (1.0 - liquefied_before);
+    const double friction_due = flag(std::fabs(sat_new - friction_saturation[i]) > saturation_step);
+    attention[i] = moves * std::max(1.0 - steady, std::max(first_saturation, friction_due));
   }
 }
 
@@ -129,6 +215,11 @@ CargoLiquefaction::CargoLiquefaction(const CargoLiquefactionDef& def, const dem:
   loading_direction_.assign(n, 0);
   liquefied_.assign(n, 0);
   liquefied_at_.assign(n, -1.0);
+  attention_.assign(n, 0.0);
+  saturation_next_.assign(n, 0.0);
+  void_ratio_next_.assign(n, 0.0);
+  excess_next_.assign(n, 0.0);
+  no_direction_.assign(n, 2);
   radius0_.assign(p.radius.begin(), p.radius.end());
   radius_applied_ = radius0_;
   void_ratio_low_.resize(n);
@@ -248,32 +339,46 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
     return;
   }
 
-  // Pass 2: the point model where it can change something.
-  const double dilatancy = sin_peak_ - constants_.sin_cv;  // dilation per unit flow at the peak
+  // Pass 2, vectorised: steady flow on the peak envelope (most flowing particles at most
+  // updates) on the arrays; marks the particles that need pass 3.
+  const bool shared_root = up.ne == 0.5 && up.me == 0.5;
+  const SteadyFlowConstants sc{peak_test,
+                               sin_peak_,
+                               tol,
+                               sin_peak_ - constants_.sin_cv,
+                               up.min_mean_stress,
+                               up.p_a,
+                               up.k_g_e * up.p_a,
+                               up.k_b_e * up.p_a,
+                               s_sat,
+                               kFrictionSaturationStep};
+  // Other exponents: no particle is taken as steady here (direction 2 never matches), pass 3
+  // runs update() for all that move.
+  steady_flow_pass(n, sc, yield_ratio_.data(), sin_phi_mob_.data(),
+                   shared_root ? loading_direction_.data() : no_direction_.data(),
+                   mean_effective_.data(), deviator_change_.data(), liquefied_at_.data(),
+                   friction_saturation_.data(), plastic_shear_.data(), plastic_volumetric_.data(),
+                   dilative_.data(), loading_dilation_.data(), saturation_.data(),
+                   void_ratio_.data(), excess_pore_pressure_.data(), saturation_next_.data(),
+                   void_ratio_next_.data(), excess_next_.data(), attention_.data());
+  saturation_.swap(saturation_next_);
+  void_ratio_.swap(void_ratio_next_);
+  excess_pore_pressure_.swap(excess_next_);
+
+  // Pass 3, scalar, for the marked particles: update() itself for every other branch
+  // (hardening below the peak, reversals, unloading), then 6. the liquefied flag and 7.
+  // friction.
   for (std::size_t i = 0; i < n; ++i) {
-    // 5. Skip a particle inside its yield surface: update() would leave its state unchanged.
+    if (attention_[i] == 0.0) continue;
     const double eta_yield = yield_ratio_[i];
     const double mob = sin_phi_mob_[i];
     const bool on_peak = eta_yield >= peak_test;
-    if (!(eta_yield > mob || on_peak) && !(eta_yield < mob - tol)) continue;
-
-    const double p_eff = mean_effective_[i];
-    if (on_peak && mob >= sin_peak_ && loading_direction_[i] == 1) {
-      // Steady flow on the peak envelope (most particles of a rolling cargo at most updates):
-      // update()'s peak branch when the surface is already at the peak (no hardening) and the
-      // load does not reverse, on the arrays. 4. The strain is the elastic shear strain of
-      // the deviator change.
-      const double flow = deviator_change_[i] / elastic_shear_modulus(up, p_eff);
-      const double dilation = dilatancy * flow;
-      plastic_shear_[i] += flow;
-      plastic_volumetric_[i] -= dilation;
-      if (dilation > 0.0) {
-        dilative_[i] += dilation;
-        loading_dilation_[i] += dilation;
-        apply_dilation(up, dilation, p_eff, saturation_[i], void_ratio_[i],
-                       excess_pore_pressure_[i]);
-      }
-    } else {
+    const bool moves = (eta_yield > mob || on_peak) || eta_yield < mob - tol;
+    const bool steady =
+        shared_root && on_peak && mob >= sin_peak_ && loading_direction_[i] == 1;
+    if (moves && !steady) {
+      // 4. The strain is the elastic shear strain of the deviator change.
+      const double p_eff = mean_effective_[i];
       const double d_gamma =
           on_peak ? deviator_change_[i] / elastic_shear_modulus(up, p_eff) : 0.0;
       ParticleLiquefactionState s;
@@ -281,7 +386,6 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
       liquefaction::update(up, constants_, {p_eff, stress_ratio_[i]}, d_gamma, s);
       scatter(i, s);
     }
-    // 6. The liquefied flag; 7. friction follows saturation.
     const double sat = saturation_[i];
     if (sat >= s_sat && !liquefied_[i]) {
       liquefied_[i] = 1;

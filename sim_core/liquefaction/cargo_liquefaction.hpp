@@ -181,6 +181,11 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   std::vector<std::uint8_t> liquefied_;
   std::vector<double> liquefied_at_;
   std::vector<double> mass_;
+  // Scratch of one update: the particles pass 3 must see; a loading direction that no particle
+  // has (exponents other than 0.5: no steady-flow shortcut).
+  std::vector<double> attention_;  ///< 1 or 0 (a double: one vector type in pass 2)
+  std::vector<double> saturation_next_, void_ratio_next_, excess_next_;
+  std::vector<std::int32_t> no_direction_;
 };
 
 /// Builds the process from the model's particles and attaches it to run every

@@ -156,11 +156,19 @@ HOLDWATCH_VECTOR_CLONES __attribute__((noinline)) void steady_flow_pass(
 
 // Whether some particle's void ratio has left its radius window [lo, hi] or its DEM radius r
 // differs from the one last written (r_set): three comparisons a particle, no branch.
-bool radius_window_left(std::size_t n, const double* __restrict e, const double* __restrict lo,
-                        const double* __restrict hi, const double* __restrict r,
-                        const double* __restrict r_set) {
-  long out = 0;
-  for (std::size_t i = 0; i < n; ++i) out += (e[i] < lo[i]) | (e[i] > hi[i]) | (r[i] != r_set[i]);
+// (64-bit integer flags: the same lane count as the doubles, so that the loop vectorises.)
+HOLDWATCH_VECTOR_CLONES bool radius_window_left(std::size_t n, const double* __restrict e,
+                                                const double* __restrict lo,
+                                                const double* __restrict hi,
+                                                const double* __restrict r,
+                                                const double* __restrict r_set) {
+  std::int64_t out = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t below = e[i] < lo[i] ? 1 : 0;
+    const std::int64_t above = e[i] > hi[i] ? 1 : 0;
+    const std::int64_t moved = r[i] != r_set[i] ? 1 : 0;
+    out |= below | above | moved;
+  }
   return out != 0;
 }
 

@@ -33,20 +33,27 @@ bool finite_positive(double x) { return std::isfinite(x) && x > 0.0; }
 //   I1 = ∫ s ds / (1 - a s)² = (I0 - ln((1 - a s0)/(1 - a s1)) / a) / a.
 void harden(const UbcsandParams& params, const UbcsandConstants& constants, double p, double s0,
             double s1, double k_number, PlasticIncrement& increment) {
-  const double sin_peak = constants.sin_peak;
   const double sin_cv = constants.sin_cv;
-  const double a = params.r_f / sin_peak;
+  const double a = constants.hardening_a;
+  const double inv_a = constants.inv_hardening_a;
   const double c = pressure_power(p / params.p_a, 1.0 - params.np) / (1.5 * k_number);
   const double u0 = 1.0 - a * s0;
   const double u1 = 1.0 - a * s1;
   const double ds = s1 - s0;
   const double i0 = ds / (u0 * u1);
-  const double i1 = (i0 - std::log1p(a * ds / u1) / a) / a;
+  const double i1 = (i0 - hardening_log1p(a * ds / u1) * inv_a) * inv_a;
   increment.shear += c * i0;
   increment.volumetric += c * (sin_cv * i0 - i1);
 }
 
 }  // namespace
+
+double hardening_log1p(double x) {
+  if (!(std::fabs(x) < 1e-2)) return std::log1p(x);
+  constexpr double c2 = -1.0 / 2, c3 = 1.0 / 3, c4 = -1.0 / 4, c5 = 1.0 / 5, c6 = -1.0 / 6,
+                   c7 = 1.0 / 7, c8 = -1.0 / 8;
+  return x * (1.0 + x * (c2 + x * (c3 + x * (c4 + x * (c5 + x * (c6 + x * (c7 + x * c8)))))));
+}
 
 UbcsandParams liquefaction_scene_params() { return UbcsandParams{}; }
 
@@ -55,6 +62,8 @@ UbcsandConstants ubcsand_constants(const UbcsandParams& params) {
   c.sin_peak = std::sin(params.phi_peak);
   c.sin_cv = std::sin(params.phi_cv);
   c.cohesion_shift = params.cohesion * std::cos(params.phi_peak) / c.sin_peak;
+  c.hardening_a = params.r_f / c.sin_peak;
+  c.inv_hardening_a = c.sin_peak / params.r_f;
   return c;
 }
 
@@ -168,7 +177,7 @@ PlasticIncrement update(const UbcsandParams& params, const UbcsandConstants& con
   const double sin_cv = constants.sin_cv;
   // Ratio that enters the yield function: t / (s + c' cot φ_p).
   const double cohesion_shift = constants.cohesion_shift;
-  const double eta_yield = eta * p / (p + cohesion_shift);
+  const double eta_yield = cohesion_shift != 0.0 ? eta * p / (p + cohesion_shift) : eta;
 
   // A caller that puts the stress exactly on the envelope gets the peak branch despite rounding.
   const bool on_peak = eta_yield >= sin_peak * (1.0 - kPeakRoundingTolerance);

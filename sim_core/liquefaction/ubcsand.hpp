@@ -167,6 +167,8 @@ struct UbcsandConstants {
   double sin_peak = 0;        ///< sin φ_p [-]
   double sin_cv = 0;          ///< sin φ_cv [-]
   double cohesion_shift = 0;  ///< c' cot φ_p [Pa]
+  double hardening_a = 0;     ///< a = R_f / sin φ_p of the hardening law [-]
+  double inv_hardening_a = 0; ///< 1 / a [-]
 };
 UbcsandConstants ubcsand_constants(const UbcsandParams& params);
 
@@ -235,6 +237,11 @@ inline void apply_dilation(const UbcsandParams& params, double dilation,
     excess_pore_pressure = 0.0;
   }
 }
+
+/// ln(1 + x) as the hardening law's closed form needs it: for |x| < 1e-2 (a DEM particle
+/// updated every step has x ~ 1e-3) the series to x^8 by Horner's rule, whose truncation
+/// error |x|^9/9 is below 1.2e-17 of the result (under half an ulp); std::log1p otherwise.
+double hardening_log1p(double x);
 
 /// hard = min(1, max(0.5, 0.1 (N1)60)) [-].
 double densification_hard(double n1_60);

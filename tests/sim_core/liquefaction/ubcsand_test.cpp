@@ -226,5 +226,18 @@ TEST(Ubcsand, HelpersForTheDem) {
   EXPECT_DOUBLE_EQ(particle_pore_pressure(SoilWaterParams{}, u), 250.0);
 }
 
+TEST(Ubcsand, HardeningLogAgreesWithLog1pAcrossTheSeriesSwitch) {
+  // The series branch (|x| < 1e-2) and std::log1p agree to two ulps on both sides of the
+  // switch and down to tiny steps; exact zero stays zero.
+  EXPECT_EQ(hardening_log1p(0.0), 0.0);
+  for (double x : {1e-12, 3e-7, 1e-4, 1e-3, 4e-3, 9.999e-3, 1e-2, 0.1, 1.0, -1e-4, -9.999e-3,
+                   -0.5}) {
+    const double exact = std::log1p(x);
+    EXPECT_NEAR(hardening_log1p(x), exact, 2.0 * std::numeric_limits<double>::epsilon() *
+                                               std::fabs(exact))
+        << "x = " << x;
+  }
+}
+
 }  // namespace
 }  // namespace holdwatch::liquefaction

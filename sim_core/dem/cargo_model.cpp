@@ -377,16 +377,20 @@ void CargoModel::rebuild_neighbours() {
         if (y2 < 0 || y2 >= cells_y_) continue;
         const int c = z2 * cells_y_ + y2;
         for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          // Branch-free: about half the candidates have j < i and the distance test is close
+          // to even, so branches on them would mostly mispredict. The slot is written always
+          // and kept only when the pair is taken.
           const int j = cell_particles_[k];
-          if (j <= static_cast<int>(i)) continue;
           const double ddy = p_.y[j] - yi, ddz = p_.z[j] - zi;
           const double cut = ri + p_.radius[j] + skin_;
-          if (ddy * ddy + ddz * ddz < cut * cut) {
-            if (count < capacity) {
-              pair_j_[count++] = j;
-            } else {
-              ++list_overflows_;
-            }
+          const std::size_t take =
+              static_cast<std::size_t>(j > static_cast<int>(i)) &
+              static_cast<std::size_t>(ddy * ddy + ddz * ddz < cut * cut);
+          if (count < capacity) {
+            pair_j_[count] = j;
+            count += take;
+          } else {
+            list_overflows_ += static_cast<long>(take);
           }
         }
       }

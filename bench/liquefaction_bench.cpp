@@ -7,9 +7,13 @@
 // gives the extra cost of the liquefaction against the dry step (target <= 30 % every step),
 // in wall time and in CPU time (the steadier figure on a shared machine), each from the
 // fastest repetition: run with --benchmark_repetitions=N --benchmark_enable_random_interleaving
-// on a loaded machine.
+// on a loaded machine. These cover the steps from 0.6 s on for as long as the library runs them
+// (about 10 s of V4, before the cargo liquefies). --whole_run adds BM_V4WholeRun/{0,1}: the
+// scene's whole 70 s once, dry and with the update every step (the liquefied cargo moves more
+// and rebuilds its lists more often), and their ratio.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -27,6 +31,10 @@ std::map<int, double>& seconds_per_step() {
   return m;
 }
 std::map<int, double>& cpu_seconds_per_step() {
+  static std::map<int, double> m;
+  return m;
+}
+std::map<int, double>& whole_run_cpu_per_step() {
   static std::map<int, double> m;
   return m;
 }
@@ -70,6 +78,28 @@ void BM_V4Step(benchmark::State& state) {
 }
 BENCHMARK(BM_V4Step)->Arg(0)->Arg(-1)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
 
+// The scene's whole duration, one run: interval 0 dry, 1 the update every step.
+void BM_V4WholeRun(benchmark::State& state, int interval) {
+  const scene::Scene s = scene::load_scene(std::string(HOLDWATCH_SOURCE_DIR) +
+                                           "/launch_configs/scenes/v4_roll_liquefaction.yaml");
+  long steps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    dem::CargoModel model(*s.cargo, false);
+    if (interval > 0) {
+      liquefaction::CargoLiquefactionDef def = *s.liquefaction;
+      def.update_interval_steps = interval;
+      liquefaction::attach_liquefaction(model, def);
+    }
+    const long n = static_cast<long>(std::ceil(s.cargo->time.duration / model.dt()));
+    state.ResumeTiming();
+    model.advance(n);
+    steps += n;
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+  state.SetLabel(interval == 0 ? "dry, whole run" : "liquefaction every step, whole run");
+}
+
 void keep_min(std::map<int, double>& m, int key, double value) {
   auto it = m.find(key);
   if (it == m.end() || value < it->second) m[key] = value;
@@ -82,6 +112,13 @@ class SideBySide : public benchmark::ConsoleReporter {
     for (const Run& r : runs) {
       if (r.run_type != Run::RT_Iteration) continue;
       const std::string name = r.benchmark_name();
+      const std::string whole = "BM_V4WholeRun/";
+      if (name.rfind(whole, 0) == 0) {  // "BM_V4WholeRun/<interval>/iterations:1"
+        const int interval = std::stoi(name.substr(whole.size()));
+        const double steps = r.counters.at("steps").value / static_cast<double>(r.iterations);
+        keep_min(whole_run_cpu_per_step(), interval, r.GetAdjustedCPUTime() / 1e3 / steps);
+        continue;
+      }
       const int arg = std::stoi(name.substr(name.rfind('/') + 1));
       // The fastest repetition (ms per 100 steps): on a shared machine the others carry load.
       keep_min(seconds_per_step(), arg, r.GetAdjustedRealTime() / 1e3 / 100.0);
@@ -93,6 +130,25 @@ class SideBySide : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --whole_run (ours, taken out before the library sees the arguments).
+  bool whole_run = false;
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--whole_run") {
+      whole_run = true;
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  argc = kept;
+  if (whole_run) {
+    for (int interval : {0, 1}) {
+      benchmark::RegisterBenchmark(("BM_V4WholeRun/" + std::to_string(interval)).c_str(),
+                                   BM_V4WholeRun, interval)
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
   benchmark::Initialize(&argc, argv);
   SideBySide reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
@@ -108,6 +164,11 @@ int main(int argc, char** argv) {
       std::printf("  of which particle stress every step (DEM): %.3g us (+%.1f %%)\n", m[-1] * 1e6,
                   100.0 * (m[-1] / m[0] - 1.0));
     }
+  }
+  auto& w = whole_run_cpu_per_step();
+  if (w.count(0) && w.count(1)) {
+    std::printf("V4 whole run (70 s, CPU): DEM step %.3g us; with liquefaction every step %.3g us (+%.1f %%)\n",
+                w[0] * 1e6, w[1] * 1e6, 100.0 * (w[1] / w[0] - 1.0));
   }
   benchmark::Shutdown();
   return 0;

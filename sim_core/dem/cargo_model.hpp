@@ -43,7 +43,9 @@ struct ParticleArrays {
   /// filled only when particle stress is requested (liquefaction). Components yy, zz and the
   /// symmetric shear part (yz + zy)/2 (the antisymmetric part is the moment imbalance, which
   /// the particle stress does not use, physics.md 2.1).
-  /// With a process attached, only the steps at whose end the process runs fill them.
+  /// With a process attached, only the steps at whose end the process runs fill them. The
+  /// contact stage stores each pair's F ⊗ n (ContactStress) and each disk then gathers its
+  /// own entries and those naming it, so the contact loop does no scattered stress updates.
   std::vector<double> stress_yy, stress_zz, stress_yz;
 
   std::size_t size() const { return y.size(); }

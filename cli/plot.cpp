@@ -48,8 +48,9 @@ bool plot_csv_panels(const std::string& csv, const std::string& png, const std::
   gp << "set datafile separator ','\n"
      << "set terminal png size 1000," << 260 * panels.size() + 60 << " font ',10'\n"
      << "set output '" << png << "'\n"
+     << "set termoption noenhanced\n"  // before the title: '_' in names is not a subscript
      << "set multiplot layout " << panels.size() << ",1 title '" << title << "'\n"
-     << "set termoption noenhanced\nset grid\nset key outside right\n";
+     << "set grid\nset key outside right\n";
   for (const PlotPanel& p : panels) {
     gp << "set title '" << p.title << "'\nset ylabel '" << p.y_label << "'\nset xlabel '"
        << header[0] << "'\nplot ";

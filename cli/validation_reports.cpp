@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "cli/plot.hpp"
+#include "cli/s1_acceptance.hpp"
 #include "cli/v6_report.hpp"
 #include "scene/scene.hpp"
 #include "sim_core/common/constants.hpp"
@@ -186,8 +187,10 @@ std::vector<V3Row> v3_report(const std::string& dir, const std::vector<double>& 
 
 int report_command(const std::vector<std::string>& args) {
   try {
-    if (args.empty()) throw std::invalid_argument("usage: holdwatch report v1|v2|v3|v6 [--out DIR] [--duration S]");
+    if (args.empty()) throw std::invalid_argument("usage: holdwatch report v1|v2|v3|v6|s1 [--out DIR] [--duration S]");
     const std::string which = args[0];
+    // S1 acceptance of the predictor: its own options (--quick, --jobs).
+    if (which == "s1") return s1_acceptance_command({args.begin() + 1, args.end()});
     std::string out_dir = "reports";
     double duration = -1;
     std::string scenes = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes";
@@ -265,7 +268,7 @@ int report_command(const std::vector<std::string>& args) {
       plot_csv_panels((dir / "v3_table.csv").string(), (dir / "v3_repose.png").string(),
                       "V3: angle of repose", {{"repose angle vs MC", "deg", {"repose_angle_deg"}}});
     } else {
-      throw std::invalid_argument("unknown report '" + which + "' (v1, v2, v3 or v6)");
+      throw std::invalid_argument("unknown report '" + which + "' (v1, v2, v3, v6 or s1)");
     }
     std::printf("wrote %s\n", dir.string().c_str());
     return 0;

@@ -1,0 +1,206 @@
+// S1 acceptance report: the crossing / lead-time / false-alarm bookkeeping on hand-made series,
+// every case of the standard matrix loads, and one short voyage writes finite CSV columns.
+#include "cli/s1_acceptance.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace holdwatch::cli {
+namespace {
+
+namespace fs = std::filesystem;
+namespace msg = nodes::msg;
+
+msg::StabilityWarning warning(double t, int id, int instance, msg::AlertPriority p, msg::AlertState s) {
+  msg::StabilityWarning w;
+  w.header.stamp_ns = msg::fromSeconds(t);
+  w.alert_id = id;
+  w.instance = instance;
+  w.priority = p;
+  w.state = s;
+  w.text = "alert " + std::to_string(id);
+  return w;
+}
+
+TEST(S1Acceptance, FirstCrossingInterpolatesBetweenSamples) {
+  const std::vector<double> t{0, 1, 2, 3};
+  EXPECT_DOUBLE_EQ(first_crossing(t, {0.0, 0.2, 0.6, 0.9}, 0.5), 1.75);
+  EXPECT_DOUBLE_EQ(first_crossing(t, {0.7, 0.8, 0.9, 1.0}, 0.5), 0.0);
+  EXPECT_TRUE(std::isnan(first_crossing(t, {0.0, 0.1, 0.2, 0.3}, 0.5)));
+  EXPECT_TRUE(std::isnan(first_crossing({}, {}, 0.5)));
+}
+
+TEST(S1Acceptance, EpisodesFollowRaiseEscalationAndClear) {
+  using P = msg::AlertPriority;
+  using S = msg::AlertState;
+  const std::vector<msg::StabilityWarning> w{
+      warning(10, 9103, 3, P::kWarning, S::kActiveUnacknowledged),
+      warning(20, 9103, 3, P::kWarning, S::kActiveUnacknowledged),  // cyclic repeat
+      warning(310, 9103, 3, P::kAlarm, S::kActiveUnacknowledged),   // escalated
+      warning(400, 9103, 3, P::kAlarm, S::kRectifiedUnacknowledged),
+      warning(500, 9103, 3, P::kWarning, S::kActiveUnacknowledged),  // raised again
+      warning(15, 9101, 3, P::kCaution, S::kActiveAcknowledged),
+  };
+  const std::vector<AlertEpisode> e = alert_episodes(w);
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_EQ(e[0].alert_id, 9103);
+  EXPECT_DOUBLE_EQ(e[0].start, 10);
+  EXPECT_DOUBLE_EQ(e[0].alarm, 310);
+  EXPECT_DOUBLE_EQ(e[0].end, 400);
+  EXPECT_EQ(e[0].priority, 2);
+  EXPECT_EQ(e[1].alert_id, 9103);
+  EXPECT_DOUBLE_EQ(e[1].start, 500);
+  EXPECT_TRUE(std::isnan(e[1].end));
+  EXPECT_TRUE(std::isnan(e[1].alarm));
+  EXPECT_EQ(e[2].priority, 1);
+}
+
+TEST(S1Acceptance, LeadTimesFalseAlarmsAndNowcastErrorOnSyntheticSeries) {
+  S1Series s;
+  s.monitored = {1, 3};
+  s.duration = 400;
+  s.truth_liquefied.assign(3, {});
+  s.truth_moment.assign(3, {});
+  for (int i = 0; i <= 400; ++i) {
+    const double t = i;
+    s.truth_time.push_back(t);
+    s.truth_heel.push_back(t < 300 ? 0.01 : 0.3);  // passes 12 deg at 299..300 s
+    s.truth_liquefied[0].push_back(0.0);
+    s.truth_liquefied[1].push_back(0.0);
+    s.truth_liquefied[2].push_back(std::min(1.0, t / 200.0));  // 50 % at 100 s
+    for (int k = 0; k < 3; ++k) s.truth_moment[k].push_back(1e6 * (k + 1));
+  }
+  s.nowcast_time.assign(2, {});
+  s.nowcast_liquefied.assign(2, {});
+  s.nowcast_moment.assign(2, {});
+  s.nowcast_heel.assign(2, {});
+  for (int i = 0; i < 400; ++i) {
+    s.nowcast_time[0].push_back(i);
+    s.nowcast_time[1].push_back(i);
+    s.nowcast_liquefied[0].push_back(0.1);                                // hold 1: +0.1
+    s.nowcast_liquefied[1].push_back(std::min(1.0, i / 200.0));           // hold 3: exact
+    s.nowcast_moment[0].push_back(1e6 + 2e5);                             // hold 1: +0.2 MN m
+    s.nowcast_moment[1].push_back(3e6);                                   // hold 3: exact
+    s.nowcast_heel[0].push_back(0);
+    s.nowcast_heel[1].push_back(0);
+  }
+  AlertEpisode liq;  // hold 3 warned 30 s before its truth crossing
+  liq.alert_id = 9102, liq.instance = 3, liq.priority = 2, liq.start = 70;
+  AlertEpisode wrong;  // hold 1 never liquefies: a false alarm
+  wrong.alert_id = 9103, wrong.instance = 1, wrong.priority = 2, wrong.start = 120;
+  AlertEpisode heel;  // the heel alarm 5 s after the truth passed 12 deg
+  heel.alert_id = 9105, heel.instance = 0, heel.priority = 3, heel.start = 304.25, heel.alarm = 304.25;
+  AlertEpisode late;  // hold 1 again near the end: cannot be confirmed within the horizon
+  late.alert_id = 9102, late.instance = 1, late.priority = 2, late.start = 350;
+  AlertEpisode caution;
+  caution.alert_id = 9101, caution.instance = 3, caution.priority = 1, caution.start = 20;
+  s.alerts = {caution, liq, wrong, heel, late};
+
+  S1Thresholds th;
+  th.window = 100;
+  const S1Evaluation e = evaluate_s1(s, th);
+  EXPECT_DOUBLE_EQ(e.truth_liquefied.at(3), 100);
+  EXPECT_TRUE(std::isnan(e.truth_liquefied.at(1)));
+  const double heel12 = 299 + (0.20944 - 0.01) / (0.3 - 0.01);  // interpolated on the step
+  EXPECT_NEAR(e.truth_heel, heel12, 1e-9);
+  EXPECT_DOUBLE_EQ(e.lead.at(3), 30);
+  EXPECT_EQ(e.lead.count(1), 0u) << "a hold whose truth never crosses has no lead";
+  EXPECT_DOUBLE_EQ(e.min_lead, 30);
+  EXPECT_EQ(e.warning_before_liquefied, Verdict::kPass);
+  EXPECT_NEAR(e.heel_alarm_lead, heel12 - 304.25, 1e-9);
+  EXPECT_EQ(e.alarm_before_heel, Verdict::kMiss);
+  EXPECT_EQ(e.cautions, 1);
+  EXPECT_EQ(e.warnings, 4);
+  EXPECT_EQ(e.false_alarms, 1);
+  EXPECT_EQ(e.false_alarm_list.size(), 2u) << "the late one is listed as unconfirmed";
+  EXPECT_EQ(e.no_false_alarm, Verdict::kMiss);
+  EXPECT_DOUBLE_EQ(e.first_warning, 70);
+  EXPECT_DOUBLE_EQ(e.first_alarm, 304.25);
+  // Liquefied fraction: hold 1 off by 0.1, hold 3 exact -> pooled RMS 0.1 / sqrt(2).
+  EXPECT_NEAR(e.liquefied_rms, 0.1 / std::sqrt(2.0), 1e-12);
+  // Moment: the total is off by 0.2 MN m against a truth of 4 MN m.
+  EXPECT_NEAR(e.moment_relative_rms, 0.05, 1e-12);
+  int hold1_windows = 0;
+  for (const NowcastErrorWindow& w : e.windows) {
+    if (w.hold == 1) {
+      ++hold1_windows;
+      EXPECT_NEAR(w.liquefied_rms, 0.1, 1e-12);
+      EXPECT_NEAR(w.moment_mean_error, 2e5, 1e-6);
+      EXPECT_EQ(w.samples, 100);
+    }
+    if (w.hold == 3) {
+      EXPECT_NEAR(w.liquefied_rms, 0.0, 1e-12);
+    }
+  }
+  EXPECT_EQ(hold1_windows, 4);
+}
+
+TEST(S1Acceptance, EveryCaseOfTheStandardMatrixLoads) {
+  const std::string dir = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes";
+  const std::vector<S1Case> cases = s1_matrix(dir, false);
+  int calm = 0, wet = 0, heel = 0;
+  for (const S1Case& c : cases) {
+    const scene::Scene s = scene::load_scene(c.scene_file, c.overrides);
+    ASSERT_TRUE(s.predictor && s.hull && s.waves) << c.name;
+    calm += c.kind == "calm/dry";
+    wet += c.kind == "wet hold 3";
+    heel += c.kind == "heel";
+  }
+  EXPECT_GE(calm, 1);
+  EXPECT_GE(wet, 6) << "three seeds x two sea states";
+  EXPECT_GE(heel, 2);
+  EXPECT_EQ(s1_matrix(dir, true).size(), 1u);
+}
+
+TEST(S1Acceptance, ShortVoyageWritesFiniteColumns) {
+  const fs::path out = fs::temp_directory_path() / "holdwatch_s1_acceptance_test";
+  fs::remove_all(out);
+  S1AcceptanceOptions o;
+  o.out_dir = out.string();
+  o.plots = false;
+  o.print = false;
+  const std::string s1 = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes/s1_supramax_liquefaction.yaml";
+  o.cases = {{"short", "wet hold 3", s1, {}, 20}};
+  const std::vector<S1RunResult> r = s1_acceptance(o);
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_FALSE(r[0].refused) << r[0].message;
+  EXPECT_EQ(r[0].series.monitored, (std::vector<int>{1, 3}));
+  EXPECT_GE(r[0].series.nowcast_time[0].size(), 19u);
+
+  std::ifstream f(out / "s1_acceptance.csv");
+  std::string header, row;
+  std::getline(f, header);
+  std::getline(f, row);
+  for (const char* col : {"run", "first_warning_s", "min_lead_s", "truth_heel_s", "first_stability_alarm_s",
+                          "false_alarms", "liquefied_rms", "moment_relative_rms", "no_false_alarm",
+                          "warning_before_liquefied", "alarm_before_heel"}) {
+    EXPECT_NE(("," + header + ",").find(std::string(",") + col + ","), std::string::npos) << col;
+  }
+  EXPECT_EQ(row.rfind("short,", 0), 0u) << row;
+  EXPECT_NE(row.find(",PASS,"), std::string::npos) << "no warning in 20 s: no false alarm";
+
+  // The per-run time series: every cell a finite number.
+  std::ifstream ts(out / "runs" / "short.csv");
+  std::string line;
+  std::getline(ts, line);
+  EXPECT_EQ(line.rfind("t_s,truth_heel_deg,nowcast_heel_deg,alert_level,hold1_truth_liquefied", 0), 0u) << line;
+  int rows = 0;
+  while (std::getline(ts, line)) {
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) {
+      ASSERT_FALSE(c.empty()) << line;
+      EXPECT_TRUE(std::isfinite(std::stod(c))) << line;
+    }
+    ++rows;
+  }
+  EXPECT_GE(rows, 19);
+  EXPECT_TRUE(fs::exists(out / "s1_nowcast_error.csv"));
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace holdwatch::cli

@@ -68,7 +68,9 @@ double nowcast_heel(const predictor::PredictorDef& def, const std::vector<double
   double mass = 0, dy = 0, dz = 0;
   for (std::size_t i = 0; i < def.holds.size() && i < shift_y.size(); ++i) {
     const dem::ParticlesDef& p = def.holds[i].model.particles;
-    const double r2 = (p.radius_min * p.radius_min + p.radius_min * p.radius_max + p.radius_max * p.radius_max) / 3;
+    const double r2 =
+        (p.radius_min * p.radius_min + p.radius_min * p.radius_max + p.radius_max * p.radius_max) /
+        3;
     const double m = p.count * p.density * kPi * r2 * def.holds[i].hold_length;
     mass += m;
     dy += m * shift_y[i];
@@ -76,7 +78,8 @@ double nowcast_heel(const predictor::PredictorDef& def, const std::vector<double
   }
   if (!(mass > 0)) return 0.0;
   const stability::HeelingArm arm =
-      stability::HeelingArm::from_cargo_shift(mass, dy / mass, dz / mass, def.ship.displacement).toward_positive();
+      stability::HeelingArm::from_cargo_shift(mass, dy / mass, dz / mass, def.ship.displacement)
+          .toward_positive();
   const stability::StaticHeel heel = stability::static_heel_angle(def.ship.gz, arm);
   return heel.found ? heel.angle : kPi;
 }
@@ -124,6 +127,8 @@ S1Series series_of(const nodes::VoyageResult& r, const scene::Scene& s) {
     out.nowcast_heel[i] = heel;
     out.nowcast_heel[i].resize(out.nowcast_time[i].size(), heel.empty() ? 0.0 : heel.back());
   }
+  if (!r.forecasts.empty())
+    out.first_forecast = msg::toSeconds(r.forecasts.front().header.stamp_ns);
   out.alerts = alert_episodes(r.warnings);
   out.capsized = r.capsized;
   out.duration = r.duration_s;
@@ -148,7 +153,8 @@ struct Accumulator {
   }
 };
 
-NowcastErrorWindow window_of(const Accumulator& a, double start, double end, int hold, int liquefied_samples) {
+NowcastErrorWindow window_of(const Accumulator& a, double start, double end, int hold,
+                             int liquefied_samples) {
   NowcastErrorWindow w;
   w.start = start;
   w.end = end;
@@ -166,7 +172,8 @@ NowcastErrorWindow window_of(const Accumulator& a, double start, double end, int
 
 }  // namespace
 
-double first_crossing(const std::vector<double>& t, const std::vector<double>& v, double threshold) {
+double first_crossing(const std::vector<double>& t, const std::vector<double>& v,
+                      double threshold) {
   const std::size_t n = std::min(t.size(), v.size());
   for (std::size_t i = 0; i < n; ++i) {
     if (!(v[i] >= threshold)) continue;
@@ -200,7 +207,8 @@ std::vector<AlertEpisode> alert_episodes(const std::vector<msg::StabilityWarning
       } else {
         idx = it->second;
       }
-      if (w.priority == msg::AlertPriority::kAlarm && std::isnan(out[idx].alarm)) out[idx].alarm = t;
+      if (w.priority == msg::AlertPriority::kAlarm && std::isnan(out[idx].alarm))
+        out[idx].alarm = t;
     } else if (it != open.end()) {
       out[it->second].end = t;
       open.erase(it);
@@ -209,24 +217,33 @@ std::vector<AlertEpisode> alert_episodes(const std::vector<msg::StabilityWarning
   return out;
 }
 
-bool is_liquefaction_alert(int alert_id) { return alert_id == 9102 || alert_id == 9103; }
-bool is_stability_alert(int alert_id) { return alert_id >= 9104 && alert_id <= 9107; }
+bool is_liquefaction_alert(int alert_id) {
+  return alert_id == 9102 || alert_id == 9103;
+}
+bool is_stability_alert(int alert_id) {
+  return alert_id >= 9104 && alert_id <= 9107;
+}
 
 const char* to_string(Verdict v) {
   switch (v) {
-    case Verdict::kPass: return "PASS";
-    case Verdict::kMiss: return "MISS";
-    default: return "n/a";
+    case Verdict::kPass:
+      return "PASS";
+    case Verdict::kMiss:
+      return "MISS";
+    default:
+      return "n/a";
   }
 }
 
 S1Evaluation evaluate_s1(const S1Series& s, const S1Thresholds& th) {
   S1Evaluation e;
   for (std::size_t k = 0; k < s.truth_liquefied.size(); ++k) {
-    e.truth_liquefied[static_cast<int>(k) + 1] = first_crossing(s.truth_time, s.truth_liquefied[k], th.liquefied);
+    e.truth_liquefied[static_cast<int>(k) + 1] =
+        first_crossing(s.truth_time, s.truth_liquefied[k], th.liquefied);
   }
   e.truth_heel = first_crossing(s.truth_time, s.truth_heel, th.heel);
-  if (std::isnan(e.truth_heel) && s.capsized) e.truth_heel = s.truth_time.empty() ? s.duration : s.truth_time.back();
+  if (std::isnan(e.truth_heel) && s.capsized)
+    e.truth_heel = s.truth_time.empty() ? s.duration : s.truth_time.back();
 
   for (const AlertEpisode& a : s.alerts) {
     if (a.priority <= 1) {
@@ -259,10 +276,11 @@ S1Evaluation evaluate_s1(const S1Series& s, const S1Thresholds& th) {
       crossing = c == e.truth_liquefied.end() ? kNotCrossed : c->second;
     }
     if (std::isnan(crossing) || crossing > a.start + th.horizon) {
-      const bool unconfirmed = std::isnan(crossing) && a.start + th.horizon > s.duration && !s.capsized;
+      const bool unconfirmed =
+          std::isnan(crossing) && a.start + th.horizon > s.duration && !s.capsized;
       char buf[240];
       std::snprintf(buf, sizeof buf, "%s at %.1f s%s", what(a).c_str(), a.start,
-                    unconfirmed ? " (unconfirmed: the run ended within the horizon)"
+                    unconfirmed            ? " (unconfirmed: the run ended within the horizon)"
                     : std::isnan(crossing) ? " (truth never crossed)"
                                            : " (truth crossed later than the horizon)");
       e.false_alarm_list.push_back(buf);
@@ -290,7 +308,8 @@ S1Evaluation evaluate_s1(const S1Series& s, const S1Thresholds& th) {
 
   // Nowcast error against the truth, per window and over the run.
   const double w = th.window > 0 ? th.window : 60;
-  const int windows = std::max(1, static_cast<int>(std::ceil(s.duration / w - 1e-9)));
+  // (A run stops a few DEM steps past its duration: no window for those.)
+  const int windows = std::max(1, static_cast<int>(std::ceil(s.duration / w - 0.01)));
   std::vector<Accumulator> total(static_cast<std::size_t>(windows));
   std::vector<int> total_liq(static_cast<std::size_t>(windows), 0);
   std::map<std::size_t, std::pair<double, double>> total_moment;  // state index -> (nowcast, truth)
@@ -305,7 +324,8 @@ S1Evaluation evaluate_s1(const S1Series& s, const S1Thresholds& th) {
       const double t = s.nowcast_time[i][j];
       const std::size_t q = at_or_before(s.truth_time, t);
       const double dl = s.nowcast_liquefied[i][j] - s.truth_liquefied[k][q];
-      const auto win = static_cast<std::size_t>(std::clamp(static_cast<int>(t / w), 0, windows - 1));
+      const auto win =
+          static_cast<std::size_t>(std::clamp(static_cast<int>(t / w), 0, windows - 1));
       acc[win].add(dl, s.nowcast_moment[i][j], s.truth_moment[k][q]);
       total[win].liq2 += dl * dl;
       ++total_liq[win];
@@ -317,15 +337,17 @@ S1Evaluation evaluate_s1(const S1Series& s, const S1Thresholds& th) {
     }
     for (int x = 0; x < windows; ++x) {
       if (acc[static_cast<std::size_t>(x)].n == 0) continue;
-      e.windows.push_back(window_of(acc[static_cast<std::size_t>(x)], x * w, std::min((x + 1) * w, s.duration),
-                                    s.monitored[i], 0));
+      e.windows.push_back(window_of(acc[static_cast<std::size_t>(x)], x * w,
+                                    std::min((x + 1) * w, s.duration), s.monitored[i], 0));
     }
   }
   // The monitored holds' total moment (what heels the ship), stamp by stamp.
-  const std::vector<double>& t0 = s.nowcast_time.empty() ? std::vector<double>{} : s.nowcast_time[0];
+  const std::vector<double>& t0 =
+      s.nowcast_time.empty() ? std::vector<double>{} : s.nowcast_time[0];
   for (const auto& [j, m] : total_moment) {
     if (j >= t0.size()) continue;
-    const auto win = static_cast<std::size_t>(std::clamp(static_cast<int>(t0[j] / w), 0, windows - 1));
+    const auto win =
+        static_cast<std::size_t>(std::clamp(static_cast<int>(t0[j] / w), 0, windows - 1));
     Accumulator& a = total[win];
     ++a.n;
     a.dm2 += (m.first - m.second) * (m.first - m.second);
@@ -336,10 +358,13 @@ S1Evaluation evaluate_s1(const S1Series& s, const S1Thresholds& th) {
   for (int x = 0; x < windows; ++x) {
     const std::size_t ux = static_cast<std::size_t>(x);
     if (total[ux].n == 0 && total_liq[ux] == 0) continue;
-    e.windows.push_back(window_of(total[ux], x * w, std::min((x + 1) * w, s.duration), 0, total_liq[ux]));
+    e.windows.push_back(
+        window_of(total[ux], x * w, std::min((x + 1) * w, s.duration), 0, total_liq[ux]));
   }
   e.liquefied_rms = run_liq_n > 0 ? std::sqrt(run_liq2 / run_liq_n) : 0.0;
   e.moment_relative_rms = run_all.tm2 > 0 ? std::sqrt(run_all.dm2 / run_all.tm2) : 0.0;
+  e.moment_relative_bias =
+      run_all.tm2 > 0 ? run_all.dm / run_all.n / std::sqrt(run_all.tm2 / run_all.n) : 0.0;
   return e;
 }
 
@@ -362,10 +387,11 @@ std::vector<S1Case> s1_matrix(const std::string& scenes_dir, bool quick) {
   // Calm / dry: every hold at the declared MC 0.37 (below the TML) in the scene's rough sea, and
   // the wet hold 3 in a slight sea (WMO 3, Hs 1.5 m, Tp 8 s), each for 20 minutes.
   std::vector<scene::Override> dry = sea(5, 11, 1);
-  dry.push_back({"hull.holds",
-                 "[{name: hold1, length_m: 25.6, seed: 11}, {name: hold2, length_m: 28.8, seed: 12}, "
-                 "{name: hold3, length_m: 28.8, seed: 13}, {name: hold4, length_m: 28.8, seed: 14}, "
-                 "{name: hold5, length_m: 27.2, seed: 15}]"});
+  dry.push_back(
+      {"hull.holds",
+       "[{name: hold1, length_m: 25.6, seed: 11}, {name: hold2, length_m: 28.8, seed: 12}, "
+       "{name: hold3, length_m: 28.8, seed: 13}, {name: hold4, length_m: 28.8, seed: 14}, "
+       "{name: hold5, length_m: 27.2, seed: 15}]"});
   out.push_back({"dry_hs5_seed1", "calm/dry", s1, dry, 1200});
   out.push_back({"calm_wet3_hs1.5_seed1", "calm/dry", s1, sea(1.5, 8, 1), 1200});
   // Hold 3 above its TML in two sea states (WMO 6 and 7), three sea seeds each.
@@ -377,19 +403,28 @@ std::vector<S1Case> s1_matrix(const std::string& scenes_dir, bool quick) {
     }
   }
   for (int seed = 1; seed <= 3; ++seed) {
-    out.push_back({"heel_seed" + std::to_string(seed), "heel", heel, {{"waves.seed", std::to_string(seed)}}, 480});
+    out.push_back({"heel_seed" + std::to_string(seed),
+                   "heel",
+                   heel,
+                   {{"waves.seed", std::to_string(seed)}},
+                   480});
   }
   return out;
 }
 
 std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
-  const std::string scenes = o.scenes_dir.empty() ? std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes" : o.scenes_dir;
+  const std::string scenes = o.scenes_dir.empty()
+                                 ? std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes"
+                                 : o.scenes_dir;
   std::vector<S1Case> cases = o.cases.empty() ? s1_matrix(scenes, o.quick) : o.cases;
   if (!o.only.empty()) {
-    cases.erase(std::remove_if(cases.begin(), cases.end(),
-                               [&](const S1Case& c) { return c.name.find(o.only) == std::string::npos; }),
-                cases.end());
-    if (cases.empty()) throw std::invalid_argument("--only " + o.only + ": no case of the matrix has that in its name");
+    cases.erase(
+        std::remove_if(cases.begin(), cases.end(),
+                       [&](const S1Case& c) { return c.name.find(o.only) == std::string::npos; }),
+        cases.end());
+    if (cases.empty())
+      throw std::invalid_argument("--only " + o.only +
+                                  ": no case of the matrix has that in its name");
   }
   const fs::path dir(o.out_dir);
   fs::create_directories(dir / "runs");
@@ -407,14 +442,18 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
         std::snprintf(d, sizeof d, "%g", r.config.duration);
         ov.push_back({"time.duration_s", d});
         const scene::Scene s = scene::load_scene(r.config.scene_file, ov);
-        if (!s.hull || !s.predictor || !s.waves) throw std::invalid_argument(s.file + ": needs hull, waves and predictor");
-        r.hs = s.waves->kind == coupled::WaveKind::kJonswap ? s.waves->jonswap.spectrum.significant_height : 0;
-        r.tp = s.waves->kind == coupled::WaveKind::kJonswap ? s.waves->jonswap.spectrum.peak_period : 0;
+        if (!s.hull || !s.predictor || !s.waves)
+          throw std::invalid_argument(s.file + ": needs hull, waves and predictor");
+        r.hs = s.waves->kind == coupled::WaveKind::kJonswap
+                   ? s.waves->jonswap.spectrum.significant_height
+                   : 0;
+        r.tp = s.waves->kind == coupled::WaveKind::kJonswap ? s.waves->jonswap.spectrum.peak_period
+                                                            : 0;
         r.wave_seed = static_cast<long>(s.waves->jonswap.seed);
         if (o.print) {
           std::lock_guard<std::mutex> lock(print_mutex);
-          std::printf("  [%zu/%zu] %s: %.0f s of %s\n", i + 1, cases.size(), r.config.name.c_str(), r.config.duration,
-                      s.name.c_str());
+          std::printf("  [%zu/%zu] %s: %.0f s of %s\n", i + 1, cases.size(), r.config.name.c_str(),
+                      r.config.duration, s.name.c_str());
           std::fflush(stdout);
         }
         nodes::VoyageConfig vc;
@@ -434,10 +473,12 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
       if (o.print) {
         std::lock_guard<std::mutex> lock(print_mutex);
         if (r.refused) {
-          std::printf("  [%zu/%zu] %s: refused: %s\n", i + 1, cases.size(), r.config.name.c_str(), r.message.c_str());
+          std::printf("  [%zu/%zu] %s: refused: %s\n", i + 1, cases.size(), r.config.name.c_str(),
+                      r.message.c_str());
         } else {
-          std::printf("  [%zu/%zu] %s: done in %.0f s wall, %d warnings, first %s s\n", i + 1, cases.size(),
-                      r.config.name.c_str(), r.wall_seconds, r.eval.warnings, cell(r.eval.first_warning).c_str());
+          std::printf("  [%zu/%zu] %s: done in %.0f s wall, %d warnings, first %s s\n", i + 1,
+                      cases.size(), r.config.name.c_str(), r.wall_seconds, r.eval.warnings,
+                      cell(r.eval.first_warning).c_str());
         }
         std::fflush(stdout);
       }
@@ -452,41 +493,54 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
   // The table.
   std::ofstream csv(dir / "s1_acceptance.csv");
   csv << "run,kind,hs_m,tp_s,wave_seed,duration_s,simulated_s,wall_s,capsized,monitored_holds,"
-         "truth_liquefied_s,first_caution_s,first_warning_s,first_warning,first_liquefaction_warning_s,"
-         "min_lead_s,leads_s,truth_heel_s,first_stability_warning_s,first_stability_alarm_s,first_alarm_s,"
-         "first_alarm,heel_warning_lead_s,heel_alarm_lead_s,cautions,warnings,false_alarms,false_alarm_list,"
-         "liquefied_rms,moment_relative_rms,no_false_alarm,warning_before_liquefied,alarm_before_heel,"
+         "truth_liquefied_s,first_caution_s,first_warning_s,first_warning,first_liquefaction_"
+         "warning_s,"
+         "min_lead_s,leads_s,truth_heel_s,first_stability_warning_s,first_stability_alarm_s,first_"
+         "alarm_s,"
+         "first_alarm,heel_warning_lead_s,heel_alarm_lead_s,cautions,warnings,false_alarms,false_"
+         "alarm_list,"
+         "first_forecast_s,liquefied_rms,moment_relative_rms,moment_relative_bias,no_false_alarm,"
+         "warning_before_liquefied,alarm_before_heel,"
          "refused\n";
   std::ofstream err(dir / "s1_nowcast_error.csv");
-  err << "run,hold,window_start_s,window_end_s,samples,liquefied_rms,moment_rms_error_nm,moment_truth_rms_nm,"
+  err << "run,hold,window_start_s,window_end_s,samples,liquefied_rms,moment_rms_error_nm,moment_"
+         "truth_rms_nm,"
          "moment_relative_rms,moment_mean_error_nm\n";
   for (const S1RunResult& r : results) {
     const S1Evaluation& e = r.eval;
     std::string monitored, truth_liq, leads, first_liq;
-    for (int h : r.series.monitored) monitored += (monitored.empty() ? "" : ";") + std::to_string(h);
+    for (int h : r.series.monitored)
+      monitored += (monitored.empty() ? "" : ";") + std::to_string(h);
     for (const auto& [h, t] : e.truth_liquefied) {
-      if (!std::isnan(t)) truth_liq += (truth_liq.empty() ? "" : ";") + std::to_string(h) + ":" + num(t, "%.1f");
+      if (!std::isnan(t))
+        truth_liq += (truth_liq.empty() ? "" : ";") + std::to_string(h) + ":" + num(t, "%.1f");
     }
-    for (const auto& [h, t] : e.lead) leads += (leads.empty() ? "" : ";") + std::to_string(h) + ":" + (std::isnan(t) ? "none" : num(t, "%.1f"));
+    for (const auto& [h, t] : e.lead)
+      leads += (leads.empty() ? "" : ";") + std::to_string(h) + ":" +
+               (std::isnan(t) ? "none" : num(t, "%.1f"));
     for (const auto& [h, t] : e.first_liquefaction_warning) {
       first_liq += (first_liq.empty() ? "" : ";") + std::to_string(h) + ":" + num(t, "%.1f");
     }
     std::string fa;
     for (const std::string& f : e.false_alarm_list) fa += (fa.empty() ? "" : "; ") + f;
-    csv << r.config.name << "," << quoted(r.config.kind) << "," << num(r.hs) << "," << num(r.tp) << "," << r.wave_seed
-        << "," << num(r.config.duration) << "," << num(r.series.duration) << "," << num(r.wall_seconds, "%.1f") << ","
-        << (r.series.capsized ? 1 : 0) << "," << quoted(monitored) << "," << quoted(truth_liq) << ","
-        << num(e.first_caution) << "," << num(e.first_warning) << "," << quoted(e.first_warning_what) << ","
-        << quoted(first_liq) << "," << num(e.min_lead) << "," << quoted(leads) << "," << num(e.truth_heel) << ","
-        << num(e.first_stability_warning) << "," << num(e.first_stability_alarm) << "," << num(e.first_alarm) << ","
-        << quoted(e.first_alarm_what) << "," << num(e.heel_warning_lead) << "," << num(e.heel_alarm_lead) << ","
-        << e.cautions << "," << e.warnings << "," << e.false_alarms << "," << quoted(fa) << ","
-        << num(e.liquefied_rms) << "," << num(e.moment_relative_rms) << "," << to_string(e.no_false_alarm) << ","
-        << to_string(e.warning_before_liquefied) << "," << to_string(e.alarm_before_heel) << ","
-        << quoted(r.refused ? r.message : "") << "\n";
+    csv << r.config.name << "," << quoted(r.config.kind) << "," << num(r.hs) << "," << num(r.tp)
+        << "," << r.wave_seed << "," << num(r.config.duration) << "," << num(r.series.duration)
+        << "," << num(r.wall_seconds, "%.1f") << "," << (r.series.capsized ? 1 : 0) << ","
+        << quoted(monitored) << "," << quoted(truth_liq) << "," << num(e.first_caution) << ","
+        << num(e.first_warning) << "," << quoted(e.first_warning_what) << "," << quoted(first_liq)
+        << "," << num(e.min_lead) << "," << quoted(leads) << "," << num(e.truth_heel) << ","
+        << num(e.first_stability_warning) << "," << num(e.first_stability_alarm) << ","
+        << num(e.first_alarm) << "," << quoted(e.first_alarm_what) << ","
+        << num(e.heel_warning_lead) << "," << num(e.heel_alarm_lead) << "," << e.cautions << ","
+        << e.warnings << "," << e.false_alarms << "," << quoted(fa) << ","
+        << num(r.series.first_forecast) << "," << num(e.liquefied_rms) << ","
+        << num(e.moment_relative_rms) << "," << num(e.moment_relative_bias) << ","
+        << to_string(e.no_false_alarm) << "," << to_string(e.warning_before_liquefied) << ","
+        << to_string(e.alarm_before_heel) << "," << quoted(r.refused ? r.message : "") << "\n";
     for (const NowcastErrorWindow& w : e.windows) {
-      err << r.config.name << "," << w.hold << "," << num(w.start) << "," << num(w.end) << "," << w.samples << ","
-          << num(w.liquefied_rms) << "," << num(w.moment_rms_error) << "," << num(w.moment_truth_rms) << ","
+      err << r.config.name << "," << w.hold << "," << num(w.start) << "," << num(w.end) << ","
+          << w.samples << "," << num(w.liquefied_rms) << "," << num(w.moment_rms_error) << ","
+          << num(w.moment_truth_rms) << ","
           << num(w.moment_truth_rms > 0 ? w.moment_rms_error / w.moment_truth_rms : 0.0) << ","
           << num(w.moment_mean_error) << "\n";
     }
@@ -497,8 +551,8 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
     std::ofstream ts(run_csv);
     ts << "t_s,truth_heel_deg,nowcast_heel_deg,alert_level";
     for (int h : s.monitored) {
-      ts << ",hold" << h << "_truth_liquefied,hold" << h << "_nowcast_liquefied,hold" << h << "_truth_moment_mnm,hold"
-         << h << "_nowcast_moment_mnm";
+      ts << ",hold" << h << "_truth_liquefied,hold" << h << "_nowcast_liquefied,hold" << h
+         << "_truth_moment_mnm,hold" << h << "_nowcast_moment_mnm";
     }
     ts << "\n";
     const std::size_t n = s.nowcast_time.empty() ? 0 : s.nowcast_time[0].size();
@@ -511,13 +565,14 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
           level = std::max(level, !std::isnan(a.alarm) && a.alarm <= t ? 3 : a.priority);
         }
       }
-      ts << num(t) << "," << num(s.truth_heel[q] * kRadToDeg) << "," << num(s.nowcast_heel[0][j] * kRadToDeg) << ","
-         << level;
+      ts << num(t) << "," << num(s.truth_heel[q] * kRadToDeg) << ","
+         << num(s.nowcast_heel[0][j] * kRadToDeg) << "," << level;
       for (std::size_t i = 0; i < s.monitored.size(); ++i) {
         const std::size_t k = static_cast<std::size_t>(s.monitored[i] - 1);
         const bool has = j < s.nowcast_time[i].size();
-        ts << "," << num(s.truth_liquefied[k][q]) << "," << num(has ? s.nowcast_liquefied[i][j] : 0.0) << ","
-           << num(s.truth_moment[k][q] * 1e-6) << "," << num(has ? s.nowcast_moment[i][j] * 1e-6 : 0.0);
+        ts << "," << num(s.truth_liquefied[k][q]) << ","
+           << num(has ? s.nowcast_liquefied[i][j] : 0.0) << "," << num(s.truth_moment[k][q] * 1e-6)
+           << "," << num(has ? s.nowcast_moment[i][j] * 1e-6 : 0.0);
       }
       ts << "\n";
     }
@@ -531,12 +586,13 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
         mom.push_back(p + "_truth_moment_mnm");
         mom.push_back(p + "_nowcast_moment_mnm");
       }
-      plot_csv_panels(run_csv.string(), (dir / "runs" / (r.config.name + ".png")).string(),
-                      r.config.name + ": truth vs nowcast, alerts (1 caution, 2 warning, 3 alarm)",
-                      {{"liquefied fraction", "-", liq},
-                       {"static heel from the cargo shift", "deg", {"truth_heel_deg", "nowcast_heel_deg"}},
-                       {"cargo moment", "MN m", mom},
-                       {"highest active alert", "priority", {"alert_level"}}});
+      plot_csv_panels(
+          run_csv.string(), (dir / "runs" / (r.config.name + ".png")).string(),
+          r.config.name + ": truth vs nowcast, alerts (1 caution, 2 warning, 3 alarm)",
+          {{"liquefied fraction", "-", liq},
+           {"static heel from the cargo shift", "deg", {"truth_heel_deg", "nowcast_heel_deg"}},
+           {"cargo moment", "MN m", mom},
+           {"highest active alert", "priority", {"alert_level"}}});
     }
   }
   csv.close();
@@ -546,7 +602,7 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
     const double w = 60;
     double longest = 0;
     for (const S1RunResult& r : results) longest = std::max(longest, r.series.duration);
-    const int windows = std::max(1, static_cast<int>(std::ceil(longest / w - 1e-9)));
+    const int windows = std::max(1, static_cast<int>(std::ceil(longest / w - 0.01)));
     const fs::path wide = dir / "s1_nowcast_error_by_run.csv";
     std::ofstream f(wide);
     f << "window_mid_s";
@@ -568,7 +624,8 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
         }
         if (found) {
           f << "," << num(found->liquefied_rms) << ","
-            << num(found->moment_truth_rms > 0 ? found->moment_rms_error / found->moment_truth_rms : 0.0);
+            << num(found->moment_truth_rms > 0 ? found->moment_rms_error / found->moment_truth_rms
+                                               : 0.0);
         } else {
           f << ",,";
         }
@@ -577,17 +634,20 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
     }
     f.close();
     if (o.plots) {
-      plot_csv_panels(wide.string(), (dir / "s1_acceptance.png").string(),
-                      "S1 acceptance: nowcast error against the truth per 60 s window (monitored holds)",
-                      {{"liquefied fraction, RMS error", "-", liq_cols},
-                       {"total cargo moment, RMS error / truth RMS", "-", mom_cols}});
+      plot_csv_panels(
+          wide.string(), (dir / "s1_acceptance.png").string(),
+          "S1 acceptance: nowcast error against the truth per 60 s window (monitored holds)",
+          {{"liquefied fraction, RMS error", "-", liq_cols},
+           {"total cargo moment, RMS error / truth RMS", "-", mom_cols}});
     }
   }
 
   if (o.print) {
-    std::printf("\n%-22s %-10s %4s %5s %4s %6s %6s | %7s %7s %7s | %7s %7s %7s | %3s %3s %3s | %6s %6s | %-4s %-4s %-4s\n",
-                "run", "kind", "Hs", "Tp", "seed", "sim_s", "wall_s", "liq50_s", "warn_s", "lead_s", "heel12", "alarm_s",
-                "lead_s", "cau", "wrn", "fa", "liqRMS", "Mrel", "C1", "C2", "C3");
+    std::printf(
+        "\n%-22s %-10s %4s %5s %4s %6s %6s | %7s %7s %7s | %7s %7s %7s | %3s %3s %3s | %6s %6s | "
+        "%-4s %-4s %-4s\n",
+        "run", "kind", "Hs", "Tp", "seed", "sim_s", "wall_s", "liq50_s", "warn_s", "lead_s",
+        "heel12", "alarm_s", "lead_s", "cau", "wrn", "fa", "liqRMS", "Mrel", "C1", "C2", "C3");
     for (const S1RunResult& r : results) {
       if (r.refused) {
         std::printf("%-22s refused: %s\n", r.config.name.c_str(), r.message.c_str());
@@ -595,28 +655,45 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
       }
       const S1Evaluation& e = r.eval;
       double liq = kNotCrossed;
-      for (int h : r.series.monitored) liq = min_nan(liq, e.truth_liquefied.count(h) ? e.truth_liquefied.at(h) : kNotCrossed);
+      for (int h : r.series.monitored)
+        liq = min_nan(liq, e.truth_liquefied.count(h) ? e.truth_liquefied.at(h) : kNotCrossed);
       std::string kind = r.config.kind.substr(0, 10);
-      std::printf("%-22s %-10s %4.1f %5.1f %4ld %6.0f %6.0f | %7s %7s %7s | %7s %7s %7s | %3d %3d %3d | %6.3f %6.2f | %-4s %-4s %-4s\n",
-                  r.config.name.c_str(), kind.c_str(), r.hs, r.tp, r.wave_seed, r.series.duration, r.wall_seconds,
-                  cell(liq).c_str(), cell(e.first_warning).c_str(), cell(e.min_lead).c_str(), cell(e.truth_heel).c_str(),
-                  cell(e.first_stability_alarm).c_str(), cell(e.heel_alarm_lead).c_str(), e.cautions, e.warnings,
-                  e.false_alarms, e.liquefied_rms, e.moment_relative_rms, to_string(e.no_false_alarm),
-                  to_string(e.warning_before_liquefied), to_string(e.alarm_before_heel));
+      std::printf(
+          "%-22s %-10s %4.1f %5.1f %4ld %6.0f %6.0f %6s | %7s %7s %7s | %7s %7s %7s | %3d %3d %3d "
+          "| %6.3f %5.2f %+5.2f | %-4s %-4s %-4s\n",
+          r.config.name.c_str(), kind.c_str(), r.hs, r.tp, r.wave_seed, r.series.duration,
+          r.wall_seconds, cell(r.series.first_forecast).c_str(), cell(liq).c_str(),
+          cell(e.first_warning).c_str(), cell(e.min_lead).c_str(), cell(e.truth_heel).c_str(),
+          cell(e.first_stability_alarm).c_str(), cell(e.heel_alarm_lead).c_str(), e.cautions,
+          e.warnings, e.false_alarms, e.liquefied_rms, e.moment_relative_rms,
+          e.moment_relative_bias, to_string(e.no_false_alarm),
+          to_string(e.warning_before_liquefied), to_string(e.alarm_before_heel));
     }
-    std::printf("C1 no false warning, C2 liquefaction warning before the truth's 50 %% (lead = truth - warning),\n"
-                "C3 stability alarm before the truth heel passes 12 deg (lead = truth - alarm); '-' never.\n");
+    std::printf(
+        "fc1 first forecast; liq50 first monitored hold's truth at 50 %%; warn first warning; "
+        "heel12 truth\n"
+        "heel past 12 deg (or capsize); alarm first stability alarm; cau/wrn/fa cautions, "
+        "warnings, false\n"
+        "alarms; liqRMS nowcast liquefied-fraction RMS error; Mrel, Mbias total cargo moment RMS "
+        "error and\n"
+        "mean error over the truth's RMS. C1 no false warning, C2 liquefaction warning before the "
+        "truth's\n"
+        "50 %% in every monitored hold (lead = truth - warning, the smallest), C3 stability alarm "
+        "before\n"
+        "the truth heel passes 12 deg (lead = truth - alarm); '-' never.\n");
     for (const S1RunResult& r : results) {
       if (r.refused) continue;
       const S1Evaluation& e = r.eval;
       if (!e.first_warning_what.empty() || !e.first_alarm_what.empty()) {
         std::printf("  %s: first warning %s s %s; first alarm %s s %s\n", r.config.name.c_str(),
-                    cell(e.first_warning).c_str(), e.first_warning_what.c_str(), cell(e.first_alarm).c_str(),
-                    e.first_alarm_what.c_str());
+                    cell(e.first_warning).c_str(), e.first_warning_what.c_str(),
+                    cell(e.first_alarm).c_str(), e.first_alarm_what.c_str());
       }
-      for (const std::string& f : e.false_alarm_list) std::printf("    false alarm: %s\n", f.c_str());
+      for (const std::string& f : e.false_alarm_list)
+        std::printf("    false alarm: %s\n", f.c_str());
     }
-    std::printf("wrote %s/s1_acceptance.csv, s1_nowcast_error.csv, s1_acceptance.png, runs/\n", o.out_dir.c_str());
+    std::printf("wrote %s/s1_acceptance.csv, s1_nowcast_error.csv, s1_acceptance.png, runs/\n",
+                o.out_dir.c_str());
   }
   return results;
 }
@@ -625,17 +702,27 @@ int s1_acceptance_command(const std::vector<std::string>& args) {
   try {
     S1AcceptanceOptions o;
     for (std::size_t i = 0; i < args.size(); ++i) {
-      if (args[i] == "--out" && i + 1 < args.size()) o.out_dir = args[++i];
-      else if (args[i] == "--quick") o.quick = true;
-      else if (args[i] == "--jobs" && i + 1 < args.size()) o.jobs = std::stoi(args[++i]);
-      else if (args[i] == "--scenes" && i + 1 < args.size()) o.scenes_dir = args[++i];
-      else if (args[i] == "--no-plots") o.plots = false;
-      else if (args[i] == "--only" && i + 1 < args.size()) o.only = args[++i];
-      else throw std::invalid_argument("unknown option " + args[i] + " (report s1 [--out DIR] [--quick] [--jobs N] [--only TEXT] [--scenes DIR])");
+      if (args[i] == "--out" && i + 1 < args.size())
+        o.out_dir = args[++i];
+      else if (args[i] == "--quick")
+        o.quick = true;
+      else if (args[i] == "--jobs" && i + 1 < args.size())
+        o.jobs = std::stoi(args[++i]);
+      else if (args[i] == "--scenes" && i + 1 < args.size())
+        o.scenes_dir = args[++i];
+      else if (args[i] == "--no-plots")
+        o.plots = false;
+      else if (args[i] == "--only" && i + 1 < args.size())
+        o.only = args[++i];
+      else
+        throw std::invalid_argument(
+            "unknown option " + args[i] +
+            " (report s1 [--out DIR] [--quick] [--jobs N] [--only TEXT] [--scenes DIR])");
     }
     if (o.jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
     const std::vector<S1RunResult> r = s1_acceptance(o);
-    const bool refused = std::any_of(r.begin(), r.end(), [](const S1RunResult& x) { return x.refused; });
+    const bool refused =
+        std::any_of(r.begin(), r.end(), [](const S1RunResult& x) { return x.refused; });
     return refused ? 1 : 0;
   } catch (const std::exception& e) {
     std::cerr << "holdwatch report s1: " << e.what() << "\n";

@@ -43,11 +43,11 @@ constexpr double kNotCrossed = std::numeric_limits<double>::quiet_NaN();
 
 /// One voyage of the matrix.
 struct S1Case {
-  std::string name;        ///< file-name safe, e.g. "wet3_hs5_seed2"
-  std::string kind;        ///< "calm/dry", "wet hold 3", "heel"
+  std::string name;  ///< file-name safe, e.g. "wet3_hs5_seed2"
+  std::string kind;  ///< "calm/dry", "wet hold 3", "heel"
   std::string scene_file;
   std::vector<scene::Override> overrides;
-  double duration = 0;     ///< simulated [s]
+  double duration = 0;  ///< simulated [s]
 };
 
 /// First time series t reaches `threshold` (v >= threshold), interpolated linearly with the
@@ -57,11 +57,11 @@ double first_crossing(const std::vector<double>& t, const std::vector<double>& v
 /// One alert episode (see the design note).
 struct AlertEpisode {
   int alert_id = 0, instance = 0;
-  int priority = 0;             ///< at the start: 1 caution, 2 warning, 3 alarm
-  double start = 0;             ///< [s]
-  double end = kNotCrossed;     ///< cleared [s]; NaN: active to the end
-  double alarm = kNotCrossed;   ///< first published as an alarm [s]
-  std::string text, cause;      ///< of the first message
+  int priority = 0;            ///< at the start: 1 caution, 2 warning, 3 alarm
+  double start = 0;            ///< [s]
+  double end = kNotCrossed;    ///< cleared [s]; NaN: active to the end
+  double alarm = kNotCrossed;  ///< first published as an alarm [s]
+  std::string text, cause;     ///< of the first message
 };
 
 /// Alert episodes from the warnings in publication order.
@@ -72,35 +72,36 @@ bool is_stability_alert(int alert_id);     ///< 9104 .. 9107 (the ship)
 
 /// A voyage as plain series (from the published messages; tests build them by hand).
 struct S1Series {
-  std::vector<int> monitored;                         ///< hold numbers the predictor watches
-  std::vector<double> truth_time;                     ///< [s]
-  std::vector<double> truth_heel;                     ///< |static heel| [rad]
-  std::vector<std::vector<double>> truth_liquefied;   ///< [ship hold 0..N-1][sample]
-  std::vector<std::vector<double>> truth_moment;      ///< [ship hold][sample] [N m]
-  std::vector<std::vector<double>> nowcast_time;      ///< [monitored hold][state] [s]
+  std::vector<int> monitored;                        ///< hold numbers the predictor watches
+  std::vector<double> truth_time;                    ///< [s]
+  std::vector<double> truth_heel;                    ///< |static heel| [rad]
+  std::vector<std::vector<double>> truth_liquefied;  ///< [ship hold 0..N-1][sample]
+  std::vector<std::vector<double>> truth_moment;     ///< [ship hold][sample] [N m]
+  std::vector<std::vector<double>> nowcast_time;     ///< [monitored hold][state] [s]
   std::vector<std::vector<double>> nowcast_liquefied;
-  std::vector<std::vector<double>> nowcast_moment;    ///< [N m]
-  std::vector<std::vector<double>> nowcast_heel;      ///< recomputed [rad] (same stamps)
+  std::vector<std::vector<double>> nowcast_moment;  ///< [N m]
+  std::vector<std::vector<double>> nowcast_heel;    ///< recomputed [rad] (same stamps)
   std::vector<AlertEpisode> alerts;
+  double first_forecast = kNotCrossed;  ///< start of the first published forecast [s]
   bool capsized = false;
-  double duration = 0;                                ///< simulated [s]
+  double duration = 0;  ///< simulated [s]
 };
 
 struct S1Thresholds {
-  double liquefied = 0.5;    ///< [-]
-  double heel = 0.20944;     ///< [rad] (12°)
-  double horizon = 120;      ///< forecast horizon: how late a crossing still confirms a warning [s]
-  double window = 60;        ///< nowcast error window [s]
+  double liquefied = 0.5;  ///< [-]
+  double heel = 0.20944;   ///< [rad] (12°)
+  double horizon = 120;    ///< forecast horizon: how late a crossing still confirms a warning [s]
+  double window = 60;      ///< nowcast error window [s]
 };
 
 struct NowcastErrorWindow {
   double start = 0, end = 0;  ///< [s]
   int hold = 0;               ///< hold number; 0: all monitored holds (moment: their sum)
   int samples = 0;
-  double liquefied_rms = 0;       ///< [-]
-  double moment_rms_error = 0;    ///< [N m]
-  double moment_truth_rms = 0;    ///< [N m]
-  double moment_mean_error = 0;   ///< window mean nowcast minus window mean truth [N m]
+  double liquefied_rms = 0;      ///< [-]
+  double moment_rms_error = 0;   ///< [N m]
+  double moment_truth_rms = 0;   ///< [N m]
+  double moment_mean_error = 0;  ///< window mean nowcast minus window mean truth [N m]
 };
 
 enum class Verdict { kNotApplicable, kPass, kMiss };
@@ -113,14 +114,17 @@ struct S1Evaluation {
   std::string first_warning_what, first_alarm_what;  ///< "id/instance text"
   double first_stability_warning = kNotCrossed, first_stability_alarm = kNotCrossed;
   std::map<int, double> first_liquefaction_warning;  ///< monitored hold -> time
-  std::map<int, double> lead;        ///< monitored hold that crossed -> truth - warning [s] (NaN: no warning)
-  double min_lead = kNotCrossed;     ///< smallest lead over those holds [s]
+  std::map<int, double>
+      lead;  ///< monitored hold that crossed -> truth - warning [s] (NaN: no warning)
+  double min_lead = kNotCrossed;           ///< smallest lead over those holds [s]
   double heel_alarm_lead = kNotCrossed;    ///< truth heel crossing - first stability alarm [s]
   double heel_warning_lead = kNotCrossed;  ///< truth heel crossing - first stability warning [s]
   int cautions = 0, warnings = 0, false_alarms = 0;
   std::vector<std::string> false_alarm_list;
-  double liquefied_rms = 0;          ///< over the whole run and every monitored hold [-]
-  double moment_relative_rms = 0;    ///< RMS error of the monitored holds' total moment / truth RMS [-]
+  double liquefied_rms = 0;  ///< over the whole run and every monitored hold [-]
+  double moment_relative_rms =
+      0;  ///< RMS error of the monitored holds' total moment / truth RMS [-]
+  double moment_relative_bias = 0;  ///< its mean (nowcast - truth) / truth RMS [-]
   std::vector<NowcastErrorWindow> windows;
   Verdict no_false_alarm = Verdict::kNotApplicable;
   Verdict warning_before_liquefied = Verdict::kNotApplicable;
@@ -133,7 +137,7 @@ S1Evaluation evaluate_s1(const S1Series& series, const S1Thresholds& thresholds 
 struct S1RunResult {
   S1Case config;
   bool refused = false;
-  std::string message;  ///< the refusal
+  std::string message;    ///< the refusal
   double hs = 0, tp = 0;  ///< the sea [m], [s]
   long wave_seed = 0;
   double wall_seconds = 0;
@@ -143,11 +147,11 @@ struct S1RunResult {
 
 struct S1AcceptanceOptions {
   std::string out_dir = "reports/s1";
-  std::string scenes_dir;       ///< empty: the source tree's launch_configs/scenes
-  bool quick = false;           ///< one short voyage (tests, a smoke check)
-  int jobs = 2;                 ///< voyages run at the same time
-  std::vector<S1Case> cases;    ///< empty: the standard (or quick) matrix
-  std::string only;             ///< keep the cases whose name contains this
+  std::string scenes_dir;     ///< empty: the source tree's launch_configs/scenes
+  bool quick = false;         ///< one short voyage (tests, a smoke check)
+  int jobs = 2;               ///< voyages run at the same time
+  std::vector<S1Case> cases;  ///< empty: the standard (or quick) matrix
+  std::string only;           ///< keep the cases whose name contains this
   bool plots = true;
   bool print = true;
 };
@@ -161,8 +165,9 @@ std::vector<S1Case> s1_matrix(const std::string& scenes_dir, bool quick);
 /// message.
 std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& options);
 
-/// `holdwatch report s1 [--out DIR] [--quick] [--jobs N] [--only TEXT] [--scenes DIR]`: 0 when every run ran
-/// (a missed criterion is in the table, not the exit code), 1 on a refusal or an error.
+/// `holdwatch report s1 [--out DIR] [--quick] [--jobs N] [--only TEXT] [--scenes DIR]`: 0 when
+/// every run ran (a missed criterion is in the table, not the exit code), 1 on a refusal or an
+/// error.
 int s1_acceptance_command(const std::vector<std::string>& args);
 
 }  // namespace holdwatch::cli

@@ -15,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 namespace msg = nodes::msg;
 
-msg::StabilityWarning warning(double t, int id, int instance, msg::AlertPriority p, msg::AlertState s) {
+msg::StabilityWarning warning(double t, int id, int instance, msg::AlertPriority p,
+                              msg::AlertState s) {
   msg::StabilityWarning w;
   w.header.stamp_ns = msg::fromSeconds(t);
   w.alert_id = id;
@@ -81,10 +82,10 @@ TEST(S1Acceptance, LeadTimesFalseAlarmsAndNowcastErrorOnSyntheticSeries) {
   for (int i = 0; i < 400; ++i) {
     s.nowcast_time[0].push_back(i);
     s.nowcast_time[1].push_back(i);
-    s.nowcast_liquefied[0].push_back(0.1);                                // hold 1: +0.1
-    s.nowcast_liquefied[1].push_back(std::min(1.0, i / 200.0));           // hold 3: exact
-    s.nowcast_moment[0].push_back(1e6 + 2e5);                             // hold 1: +0.2 MN m
-    s.nowcast_moment[1].push_back(3e6);                                   // hold 3: exact
+    s.nowcast_liquefied[0].push_back(0.1);                       // hold 1: +0.1
+    s.nowcast_liquefied[1].push_back(std::min(1.0, i / 200.0));  // hold 3: exact
+    s.nowcast_moment[0].push_back(1e6 + 2e5);                    // hold 1: +0.2 MN m
+    s.nowcast_moment[1].push_back(3e6);                          // hold 3: exact
     s.nowcast_heel[0].push_back(0);
     s.nowcast_heel[1].push_back(0);
   }
@@ -93,7 +94,8 @@ TEST(S1Acceptance, LeadTimesFalseAlarmsAndNowcastErrorOnSyntheticSeries) {
   AlertEpisode wrong;  // hold 1 never liquefies: a false alarm
   wrong.alert_id = 9103, wrong.instance = 1, wrong.priority = 2, wrong.start = 120;
   AlertEpisode heel;  // the heel alarm 5 s after the truth passed 12 deg
-  heel.alert_id = 9105, heel.instance = 0, heel.priority = 3, heel.start = 304.25, heel.alarm = 304.25;
+  heel.alert_id = 9105, heel.instance = 0, heel.priority = 3, heel.start = 304.25,
+  heel.alarm = 304.25;
   AlertEpisode late;  // hold 1 again near the end: cannot be confirmed within the horizon
   late.alert_id = 9102, late.instance = 1, late.priority = 2, late.start = 350;
   AlertEpisode caution;
@@ -124,6 +126,7 @@ TEST(S1Acceptance, LeadTimesFalseAlarmsAndNowcastErrorOnSyntheticSeries) {
   EXPECT_NEAR(e.liquefied_rms, 0.1 / std::sqrt(2.0), 1e-12);
   // Moment: the total is off by 0.2 MN m against a truth of 4 MN m.
   EXPECT_NEAR(e.moment_relative_rms, 0.05, 1e-12);
+  EXPECT_NEAR(e.moment_relative_bias, 0.05, 1e-12);
   int hold1_windows = 0;
   for (const NowcastErrorWindow& w : e.windows) {
     if (w.hold == 1) {
@@ -163,7 +166,8 @@ TEST(S1Acceptance, ShortVoyageWritesFiniteColumns) {
   o.out_dir = out.string();
   o.plots = false;
   o.print = false;
-  const std::string s1 = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes/s1_supramax_liquefaction.yaml";
+  const std::string s1 =
+      std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes/s1_supramax_liquefaction.yaml";
   o.cases = {{"short", "wet hold 3", s1, {}, 20}};
   const std::vector<S1RunResult> r = s1_acceptance(o);
   ASSERT_EQ(r.size(), 1u);
@@ -175,9 +179,10 @@ TEST(S1Acceptance, ShortVoyageWritesFiniteColumns) {
   std::string header, row;
   std::getline(f, header);
   std::getline(f, row);
-  for (const char* col : {"run", "first_warning_s", "min_lead_s", "truth_heel_s", "first_stability_alarm_s",
-                          "false_alarms", "liquefied_rms", "moment_relative_rms", "no_false_alarm",
-                          "warning_before_liquefied", "alarm_before_heel"}) {
+  for (const char* col :
+       {"run", "first_warning_s", "min_lead_s", "truth_heel_s", "first_stability_alarm_s",
+        "false_alarms", "liquefied_rms", "moment_relative_rms", "no_false_alarm",
+        "warning_before_liquefied", "alarm_before_heel"}) {
     EXPECT_NE(("," + header + ",").find(std::string(",") + col + ","), std::string::npos) << col;
   }
   EXPECT_EQ(row.rfind("short,", 0), 0u) << row;
@@ -187,7 +192,9 @@ TEST(S1Acceptance, ShortVoyageWritesFiniteColumns) {
   std::ifstream ts(out / "runs" / "short.csv");
   std::string line;
   std::getline(ts, line);
-  EXPECT_EQ(line.rfind("t_s,truth_heel_deg,nowcast_heel_deg,alert_level,hold1_truth_liquefied", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("t_s,truth_heel_deg,nowcast_heel_deg,alert_level,hold1_truth_liquefied", 0),
+            0u)
+      << line;
   int rows = 0;
   while (std::getline(ts, line)) {
     std::stringstream ss(line);

@@ -260,21 +260,23 @@ S1Evaluation evaluate_s1(const S1Series& s, const S1Thresholds& th) {
       e.first_alarm = a.alarm;
       e.first_alarm_what = what(a);
     }
-    if (is_liquefaction_alert(a.alert_id)) {
-      const auto it = e.first_liquefaction_warning.find(a.instance);
-      e.first_liquefaction_warning[a.instance] =
-          it == e.first_liquefaction_warning.end() ? a.start : std::min(it->second, a.start);
-    }
-    if (is_stability_alert(a.alert_id)) {
-      e.first_stability_warning = min_nan(e.first_stability_warning, a.start);
-      e.first_stability_alarm = min_nan(e.first_stability_alarm, a.alarm);
-    }
-    // Confirmed by the truth crossing its threshold within the horizon (or before)?
     double crossing = e.truth_heel;
     if (is_liquefaction_alert(a.alert_id)) {
       const auto c = e.truth_liquefied.find(a.instance);
       crossing = c == e.truth_liquefied.end() ? kNotCrossed : c->second;
     }
+    // An episode cleared before the truth crossed did not warn of that crossing.
+    const bool standing = std::isnan(crossing) || std::isnan(a.end) || a.end > crossing;
+    if (is_liquefaction_alert(a.alert_id) && standing) {
+      const auto it = e.first_liquefaction_warning.find(a.instance);
+      e.first_liquefaction_warning[a.instance] =
+          it == e.first_liquefaction_warning.end() ? a.start : std::min(it->second, a.start);
+    }
+    if (is_stability_alert(a.alert_id) && standing) {
+      e.first_stability_warning = min_nan(e.first_stability_warning, a.start);
+      e.first_stability_alarm = min_nan(e.first_stability_alarm, a.alarm);
+    }
+    // Confirmed by the truth crossing its threshold within the horizon (or before)?
     if (std::isnan(crossing) || crossing > a.start + th.horizon) {
       const bool unconfirmed =
           std::isnan(crossing) && a.start + th.horizon > s.duration && !s.capsized;

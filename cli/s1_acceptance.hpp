@@ -15,6 +15,8 @@
 //   (alert id, instance) starts at its first message in an active state and ends at the first
 //   normal or rectified one; its alarm time is the first message with priority alarm (raised as an
 //   alarm or escalated). "Warning" means priority warning or alarm; cautions are counted apart.
+// * Lead times count from the first episode still standing when the truth crossed (not cleared
+//   before it): a warning withdrawn before the event did not warn of it.
 // * Liquefaction warnings are 9102 (forecast) and 9103 (liquefied) of the hold; stability
 //   alerts are 9104 (heel forecast), 9105 (heel), 9106 (residual area) and 9107 (IS Code).
 // * False alarm: a warning episode whose truth threshold is not crossed by the end of the

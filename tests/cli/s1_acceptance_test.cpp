@@ -98,9 +98,12 @@ TEST(S1Acceptance, LeadTimesFalseAlarmsAndNowcastErrorOnSyntheticSeries) {
   heel.alarm = 304.25;
   AlertEpisode late;  // hold 1 again near the end: cannot be confirmed within the horizon
   late.alert_id = 9102, late.instance = 1, late.priority = 2, late.start = 350;
+  AlertEpisode withdrawn;  // a heel forecast warning cleared before the truth crossed: no lead
+  withdrawn.alert_id = 9104, withdrawn.instance = 0, withdrawn.priority = 3, withdrawn.start = 200;
+  withdrawn.alarm = 200, withdrawn.end = 250;
   AlertEpisode caution;
   caution.alert_id = 9101, caution.instance = 3, caution.priority = 1, caution.start = 20;
-  s.alerts = {caution, liq, wrong, heel, late};
+  s.alerts = {caution, liq, wrong, heel, late, withdrawn};
 
   S1Thresholds th;
   th.window = 100;
@@ -116,12 +119,14 @@ TEST(S1Acceptance, LeadTimesFalseAlarmsAndNowcastErrorOnSyntheticSeries) {
   EXPECT_NEAR(e.heel_alarm_lead, heel12 - 304.25, 1e-9);
   EXPECT_EQ(e.alarm_before_heel, Verdict::kMiss);
   EXPECT_EQ(e.cautions, 1);
-  EXPECT_EQ(e.warnings, 4);
+  EXPECT_EQ(e.warnings, 5);
   EXPECT_EQ(e.false_alarms, 1);
   EXPECT_EQ(e.false_alarm_list.size(), 2u) << "the late one is listed as unconfirmed";
   EXPECT_EQ(e.no_false_alarm, Verdict::kMiss);
   EXPECT_DOUBLE_EQ(e.first_warning, 70);
-  EXPECT_DOUBLE_EQ(e.first_alarm, 304.25);
+  EXPECT_DOUBLE_EQ(e.first_alarm, 200) << "the first alarm published, withdrawn or not";
+  EXPECT_DOUBLE_EQ(e.first_stability_alarm, 304.25)
+      << "the withdrawn one does not count for the lead";
   // Liquefied fraction: hold 1 off by 0.1, hold 3 exact -> pooled RMS 0.1 / sqrt(2).
   EXPECT_NEAR(e.liquefied_rms, 0.1 / std::sqrt(2.0), 1e-12);
   // Moment: the total is off by 0.2 MN m against a truth of 4 MN m.

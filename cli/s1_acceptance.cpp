@@ -440,6 +440,7 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
       const auto w0 = std::chrono::steady_clock::now();
       try {
         std::vector<scene::Override> ov = r.config.overrides;
+        ov.insert(ov.end(), o.overrides.begin(), o.overrides.end());
         char d[32];
         std::snprintf(d, sizeof d, "%g", r.config.duration);
         ov.push_back({"time.duration_s", d});
@@ -714,12 +715,14 @@ int s1_acceptance_command(const std::vector<std::string>& args) {
         o.scenes_dir = args[++i];
       else if (args[i] == "--no-plots")
         o.plots = false;
+      else if (args[i] == "--set" && i + 1 < args.size())
+        o.overrides.push_back(scene::parse_override(args[++i]));
       else if (args[i] == "--only" && i + 1 < args.size())
         o.only = args[++i];
       else
-        throw std::invalid_argument(
-            "unknown option " + args[i] +
-            " (report s1 [--out DIR] [--quick] [--jobs N] [--only TEXT] [--scenes DIR])");
+        throw std::invalid_argument("unknown option " + args[i] +
+                                    " (report s1 [--out DIR] [--quick] [--jobs N] [--only TEXT] "
+                                    "[--set k=v] [--scenes DIR])");
     }
     if (o.jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
     const std::vector<S1RunResult> r = s1_acceptance(o);

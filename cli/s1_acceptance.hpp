@@ -149,11 +149,12 @@ struct S1RunResult {
 
 struct S1AcceptanceOptions {
   std::string out_dir = "reports/s1";
-  std::string scenes_dir;     ///< empty: the source tree's launch_configs/scenes
-  bool quick = false;         ///< one short voyage (tests, a smoke check)
-  int jobs = 2;               ///< voyages run at the same time
-  std::vector<S1Case> cases;  ///< empty: the standard (or quick) matrix
-  std::string only;           ///< keep the cases whose name contains this
+  std::string scenes_dir;                  ///< empty: the source tree's launch_configs/scenes
+  bool quick = false;                      ///< one short voyage (tests, a smoke check)
+  int jobs = 2;                            ///< voyages run at the same time
+  std::vector<S1Case> cases;               ///< empty: the standard (or quick) matrix
+  std::string only;                        ///< keep the cases whose name contains this
+  std::vector<scene::Override> overrides;  ///< applied to every case after its own
   bool plots = true;
   bool print = true;
 };
@@ -167,9 +168,9 @@ std::vector<S1Case> s1_matrix(const std::string& scenes_dir, bool quick);
 /// message.
 std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& options);
 
-/// `holdwatch report s1 [--out DIR] [--quick] [--jobs N] [--only TEXT] [--scenes DIR]`: 0 when
-/// every run ran (a missed criterion is in the table, not the exit code), 1 on a refusal or an
-/// error.
+/// `holdwatch report s1 [--out DIR] [--quick] [--jobs N] [--only TEXT] [--set k=v]... [--scenes
+/// DIR]`: 0 when every run ran (a missed criterion is in the table, not the exit code), 1 on a
+/// refusal or an error.
 int s1_acceptance_command(const std::vector<std::string>& args);
 
 }  // namespace holdwatch::cli

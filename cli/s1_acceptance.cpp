@@ -647,10 +647,11 @@ std::vector<S1RunResult> s1_acceptance(const S1AcceptanceOptions& o) {
 
   if (o.print) {
     std::printf(
-        "\n%-22s %-10s %4s %5s %4s %6s %6s | %7s %7s %7s | %7s %7s %7s | %3s %3s %3s | %6s %6s | "
-        "%-4s %-4s %-4s\n",
-        "run", "kind", "Hs", "Tp", "seed", "sim_s", "wall_s", "liq50_s", "warn_s", "lead_s",
-        "heel12", "alarm_s", "lead_s", "cau", "wrn", "fa", "liqRMS", "Mrel", "C1", "C2", "C3");
+        "\n%-22s %-10s %4s %5s %4s %6s %6s %6s | %7s %7s %7s | %7s %7s %7s | %3s %3s %3s | %6s %5s "
+        "%5s | %-4s %-4s %-4s\n",
+        "run", "kind", "Hs", "Tp", "seed", "sim_s", "wall_s", "fc1_s", "liq50_s", "warn_s",
+        "lead_s", "heel12", "alarm_s", "lead_s", "cau", "wrn", "fa", "liqRMS", "Mrel", "Mbias",
+        "C1", "C2", "C3");
     for (const S1RunResult& r : results) {
       if (r.refused) {
         std::printf("%-22s refused: %s\n", r.config.name.c_str(), r.message.c_str());

@@ -66,7 +66,7 @@ liquefaction:
   stress_filter_time_s: 0.5
   initial_porosity: 0.68
   ubcsand: {k_g_p: 10.0, secondary_factor: 1.0, reversal_factor: 0.0, reversal_tolerance: 0.05}
-# Simulated sensors (physics.md 6): a hull IMU at 50 Hz and three pore-pressure transducers at
+# Simulated sensors (physics.md 6): a hull IMU at 50 Hz and two pore-pressure transducers per hold at
 # the positions the predictor knows (assumed: 2 m above the inner bottom, on the centreline and
 # towards the starboard hopper), 2 Hz, 200 Pa noise.
 sensors:

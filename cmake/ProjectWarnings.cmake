@@ -17,3 +17,14 @@ function(holdwatch_project_target target)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
+
+# Sources that include lcm-cpp (lcm/lcm-cpp.hpp) are built without UBSan's vptr check: with it,
+# GCC 12 breaks lcm-cpp 1.3.1's subscription callbacks (the handler gets a wrong user-data
+# pointer and dereferences null; reproduced with a 20-line program using only lcm-cpp and
+# -fsanitize=vptr). Every other check still runs on them. Call from the directory that builds
+# the target (source file properties are per directory).
+function(holdwatch_lcm_cpp_sources)
+  if(HOLDWATCH_SANITIZE)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+  endif()
+endfunction()

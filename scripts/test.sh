@@ -27,7 +27,9 @@ case $mode in
     cmake --build build-sanitize -j"$jobs"
     # Every finding fails its test (UBSan: -fno-sanitize-recover). Leak reports from the
     # middleware libraries' own allocations are suppressed (tests/sanitize/lsan.supp says which).
-    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+    # new_delete_type_mismatch=0: Fast DDS 2.9 deletes its StatisticsReaderImpl through a base
+    # of another size inside libfastrtps itself (every DDS endpoint's destruction reports it).
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     export LSAN_OPTIONS="suppressions=$PWD/tests/sanitize/lsan.supp:print_suppressions=0"
     ctest --test-dir build-sanitize --output-on-failure -j"$jobs" "$@"

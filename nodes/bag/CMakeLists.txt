@@ -35,6 +35,7 @@ set(bag_sources bag_message.cpp bag_sink.cpp bag_reader.cpp recording_transport.
                 rosbag_writer.cpp rosbag_reader.cpp rosbag_check.cpp)
 if(TARGET holdwatch_msgs_lcm)
   list(APPEND bag_sources lcm_log.cpp)
+  holdwatch_lcm_cpp_sources(lcm_log.cpp)
 endif()
 add_library(holdwatch_bag STATIC ${bag_sources})
 target_include_directories(holdwatch_bag PUBLIC ${PROJECT_SOURCE_DIR})

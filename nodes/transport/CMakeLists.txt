@@ -33,6 +33,7 @@ add_library(holdwatch_transport STATIC transport_factory.cpp)
 target_link_libraries(holdwatch_transport PUBLIC holdwatch_transport_inprocess)
 holdwatch_project_target(holdwatch_transport)
 
+holdwatch_lcm_cpp_sources(lcm_transport.cpp)
 foreach(backend ros lcm dds)
   if(TARGET holdwatch_msgs_${backend})
     set(lib holdwatch_transport_${backend})

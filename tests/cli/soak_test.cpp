@@ -5,20 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <limits>
+
+#include "tests/support/sanitizer.hpp"
 
 namespace holdwatch::cli {
 namespace {
 
-// Under AddressSanitizer resident memory is not the program's: freed blocks wait in ASan's
-// quarantine (up to 256 MB) before reuse, so it grows for minutes by design. There the flat-memory
-// check is left to LeakSanitizer at exit (scripts/test.sh --sanitize), the rest still holds.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-constexpr long kRssToleranceKb = kAddressSanitizer ? std::numeric_limits<long>::max() : 4096;
+constexpr long kRssToleranceKb = test_support::rssBoundKb(4096);  // none under ASan
 
 TEST(Soak, TenMinutesOfT1KeepMemoryFlatAndTheBookkeepingExact) {
   const scene::Scene s = scene::load_scene(std::string(HOLDWATCH_SOURCE_DIR) +

@@ -52,6 +52,7 @@ if(TARGET holdwatch_transport_ros)
     LIBS holdwatch_transport_ros holdwatch_msgs_ros)
 endif()
 if(TARGET holdwatch_transport_lcm)
+  holdwatch_lcm_cpp_sources(lcm_transport_test.cpp)
   holdwatch_nodes_test(test_nodes_lcm SOURCES lcm_transport_test.cpp
     LIBS holdwatch_transport_lcm holdwatch_msgs_lcm)
 endif()

@@ -21,6 +21,7 @@
 #include "nodes/transport/transport_factory.hpp"
 #include "scene/scene.hpp"
 #include "servers.hpp"
+#include "tests/support/sanitizer.hpp"
 
 namespace msg = holdwatch::nodes::msg;
 namespace tr = holdwatch::nodes::transport;
@@ -197,7 +198,7 @@ TEST(PredictorLoad, LiveFloodOfImuAndPressureIsDroppedAndOutputsKeepTheirRate) {
   EXPECT_TRUE(any_dropped_note(seen));
   EXPECT_EQ(s.max_buffered, 0u) << "live mode keeps no buffer";
   // Memory: a leak of one allocation per dropped sample would be well over this.
-  EXPECT_LT(max_rss - rss0, 100 * 1024L);
+  EXPECT_LT(max_rss - rss0, holdwatch::test_support::rssBoundKb(100 * 1024L));
 }
 
 TEST(PredictorLoad, DeterministicFloodKeepsTheReorderBufferBounded) {
@@ -251,7 +252,7 @@ TEST(PredictorLoad, DeterministicFloodKeepsTheReorderBufferBounded) {
   EXPECT_GE(seen.state_stamps.size(), 10u);
   expect_state_period(seen, 1.0);
   EXPECT_TRUE(any_dropped_note(seen));
-  EXPECT_LT(max_rss - rss0, 100 * 1024L);
+  EXPECT_LT(max_rss - rss0, holdwatch::test_support::rssBoundKb(100 * 1024L));
 }
 
 TEST(PredictorLoad, LiveFloodOverLcmThroughTheHub) {
@@ -298,7 +299,7 @@ TEST(PredictorLoad, LiveFloodOverLcmThroughTheHub) {
   EXPECT_LE(s.imu_accepted, 3u * 201u);
   EXPECT_EQ(s.imu_accepted + s.imu_issues[static_cast<std::size_t>(InputIssue::kFlood)], s.imu_received);
   EXPECT_GE(s.states_published, 3u);
-  EXPECT_LT(rss1 - rss0, 100 * 1024L);
+  EXPECT_LT(rss1 - rss0, holdwatch::test_support::rssBoundKb(100 * 1024L));
 }
 
 }  // namespace

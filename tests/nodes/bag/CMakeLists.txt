@@ -8,6 +8,7 @@ set(bag_test_sources rosbag_io_test.cpp rosbag_errors_test.cpp foreign_bag_test.
                      recording_transport_test.cpp wire_check_test.cpp)
 if(TARGET holdwatch_msgs_lcm)
   list(APPEND bag_test_sources lcm_log_test.cpp)
+  holdwatch_lcm_cpp_sources(lcm_log_test.cpp wire_check_test.cpp)
 endif()
 add_library(holdwatch_test_foreign_bag STATIC foreign_bag.cpp)
 target_include_directories(holdwatch_test_foreign_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -114,7 +114,7 @@ void read_predictor(YamlReader& root, Scene& scene) {
 
   YamlReader rr = r.map("roll_identification");
   def.roll_identification.order = static_cast<int>(rr.integer("order", 4, 2, 8));
-  def.roll_identification.step = rr.number("step_s", 0.25, Range::positive());
+  def.roll_identification.step = rr.number("step_s", predictor::RollIdentificationDef{}.step, Range::positive());
   def.roll_identification.memory = rr.number("memory_s", 300.0, Range::positive());
   def.roll_identification.min_history = rr.number("min_history_s", 60.0, Range::non_negative());
   rr.finish();

@@ -491,7 +491,6 @@ ForecastResult Predictor::forecast(int members) {
       --block_left;
       return a;
     };
-    double phi_prev = last_.roll, phi_prev2 = last_.roll;
     double moment_change = 0;
     double t = 0;
     int next_sample = 0;
@@ -541,24 +540,40 @@ ForecastResult Predictor::forecast(int members) {
       return moment;
     };
     record(next_sample++);
+    // Roll knots on the future's grid t_n = n h: the nowcast's filtered roll and rate at n = 0,
+    // then the future's values; rates at the knots by central differences and, between knots,
+    // the cubic Hermite's roll, rate and acceleration. (A linear roll with the backward
+    // difference's rate and the second difference's acceleration, constant over a step, shook
+    // the cargo with a staircase acceleration that lagged the roll by one step.) The knot one
+    // step ahead is drawn before its interval is run, so a member's cargo moment reaches the
+    // roll two steps (2 s at the default step) after it arose, short against the tens of
+    // seconds over which a liquefying cargo's shift grows.
+    double x0 = last_.roll, v0 = last_.rate;
+    double x1 = future.advance(0.0), x2 = future.advance(0.0);
+    std::vector<long> steps_done(nh, 0);
+    dem::Vec2 axis1 = next_axis_acceleration();
+    long n = 0;
     while (next_sample < samples) {
-      const double phi = future.advance(moment_change);
-      const double rate = (phi - phi_prev) / h;
-      const double accel = (phi - 2 * phi_prev + phi_prev2) / (h * h);
-      const dem::Vec2 axis = next_axis_acceleration();
+      const double ta = static_cast<double>(n) * h, tb = ta + h;
+      const double v1 = (x2 - x0) / (2 * h);
+      // Sway and heave: linear between the resampled values at the knots.
+      const dem::Vec2 axis0 = axis1;
+      axis1 = next_axis_acceleration();
       for (std::size_t i = 0; i < nh; ++i) {
         dem::CargoModel& model = models[i];
-        const long steps = std::max(1L, std::lround(h / model.dt()));
+        const double dt = model.dt();
         model.reset_wall_load();
-        for (long s = 0; s < steps; ++s) {
-          const double w = static_cast<double>(s + 1) / static_cast<double>(steps);
+        // Each model steps on its own dt up to the knot (nearest step), so the cargo's clock
+        // stays on the roll's whatever h / dt is.
+        while ((static_cast<double>(steps_done[i]) + 0.5) * dt < tb) {
+          const double tk = static_cast<double>(steps_done[i] + 1) * dt;
           dem::HoldKinematics k;
-          k.roll = phi_prev + w * (phi - phi_prev);
-          k.roll_rate = rate;
-          k.roll_acceleration = accel;
-          k.origin_acceleration = axis;
+          hermite(ta, x0, v0, tb, x1, v1, tk, k.roll, k.roll_rate, k.roll_acceleration);
+          const double w = std::clamp((tk - ta) / h, 0.0, 1.0);
+          k.origin_acceleration = {axis0.y + w * (axis1.y - axis0.y), axis0.z + w * (axis1.z - axis0.z)};
           model.set_kinematics(k);
           model.step();
+          ++steps_done[i];
         }
       }
       // Two-way coupling through the heeling moment of the cargo's shift since the forecast
@@ -569,10 +584,13 @@ ForecastResult Predictor::forecast(int members) {
       double dy = 0, dz = 0, mass = 0;
       shift_now(dy, dz, mass);
       push_shift(dy, dz);
-      moment_change = def_.gravity * (-(dy - dy0) * std::cos(phi) + (dz - dz0) * std::sin(phi));
-      phi_prev2 = phi_prev;
-      phi_prev = phi;
-      t += h;
+      moment_change = def_.gravity * (-(dy - dy0) * std::cos(x1) + (dz - dz0) * std::sin(x1));
+      x0 = x1;
+      v0 = v1;
+      x1 = x2;
+      x2 = future.advance(moment_change);
+      ++n;
+      t = tb;
       if (t + 1e-9 >= out.times[static_cast<std::size_t>(next_sample)]) record(next_sample++);
     }
   };

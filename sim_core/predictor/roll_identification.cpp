@@ -41,15 +41,14 @@ void RollIdentifier::add(double t, double roll) {
 void RollIdentifier::add_resampled(double roll) {
   const int p = def_.order;
   ++samples_;
-  // Running mean and variance with the same memory.
-  const double alpha = 1.0 - lambda_;
-  if (samples_ == 1) {
-    mean_ = roll;
-  } else {
-    const double d = roll - mean_;
-    mean_ += alpha * d;
-    var_ = (1 - alpha) * (var_ + alpha * d * d);
-  }
+  // Exponentially weighted mean and variance with the same memory, normalised by the sum of
+  // the weights: started from zero and divided by the stationary weight 1 / (1 - lambda), they
+  // read ~20 % of the variance after one minute (and the forecast rolled that much too little).
+  weight_ = lambda_ * weight_ + 1.0;
+  const double d = roll - mean_;
+  mean_ += d / weight_;
+  spread_ = lambda_ * spread_ + d * (roll - mean_);
+  var_ = spread_ / weight_;
   if (history_count_ >= p) {
     Eigen::VectorXd x(p);
     for (int k = 0; k < p; ++k) x[k] = history_[k] - mean_;
@@ -60,7 +59,12 @@ void RollIdentifier::add_resampled(double roll) {
     const Eigen::VectorXd gain = px / denom;
     theta_ += gain * err;
     p_ = (p_ - gain * px.transpose()) / lambda_;
-    innovation_var_ = lambda_ * innovation_var_ + (1 - lambda_) * err * err;
+    // Noise variance from the a priori error times the a posteriori one, e^2 lambda / (lambda +
+    // x'Px): the errors of the first samples, made before the coefficients have converged, are
+    // then weighted by how little the fit knew, instead of dominating the estimate for minutes.
+    innovation_weight_ = lambda_ * innovation_weight_ + 1.0;
+    innovation_sum_ = lambda_ * innovation_sum_ + err * err * lambda_ / denom;
+    innovation_var_ = innovation_sum_ / innovation_weight_;
   }
   for (int k = kMaxOrder - 1; k > 0; --k) history_[k] = history_[k - 1];
   history_[0] = roll;
@@ -114,6 +118,27 @@ RollFuture::RollFuture(const RollIdentifier& id, double total_roll_inertia, std:
   for (int k = 0; k < order_; ++k) a_[k] = id.coefficients()[k];
   hist_ = id.recent();
   sigma_ = e.innovation_std;
+  // The innovation is scaled so that the futures' stationary variance is the measured roll
+  // variance over the memory: the AR fit of a narrow-band roll on a fine step places its poles
+  // well but its one-step error poorly (sigma_e is a few per cent of the roll, and a small
+  // error of the pole radius changes the variance it implies by a large factor). The stationary
+  // variance per unit innovation is the sum of the squared impulse response.
+  if (e.valid && e.roll_std > 0) {
+    std::array<double, RollIdentifier::kMaxOrder> g{};
+    g[0] = 1.0;
+    double unit_var = 1.0;
+    for (int n = 1; n < 200000; ++n) {
+      double next = 0;
+      for (int k = 0; k < order_; ++k) next += a_[k] * g[k];
+      for (int k = RollIdentifier::kMaxOrder - 1; k > 0; --k) g[k] = g[k - 1];
+      g[0] = next;
+      unit_var += next * next;
+      double state = 0;  // the state's energy: one value may sit at a zero crossing
+      for (int k = 0; k < order_; ++k) state += g[k] * g[k];
+      if (state < 1e-12 * unit_var) break;
+    }
+    if (std::isfinite(unit_var) && unit_var > 0) sigma_ = e.roll_std / std::sqrt(unit_var);
+  }
   // Input gain of a moment: scaled so that a steady moment lists the ship by exactly
   // dM / (I w_n^2) = dM / (Delta g GM), the static answer, whatever the fitted order; without a
   // trusted estimate, the free-inertia response h^2 / I.

@@ -1,16 +1,18 @@
 // Online identification of the ship's roll from the IMU history, and the seeded roll futures the
 // forecast runs on.
 //
-// Design note. The roll angle, resampled to a fixed step h (default 0.25 s, well above the
-// roll band of a ship), is fitted by an autoregressive model of order p,
+// Design note. The roll angle, resampled to a fixed step h (default 1 s: Nyquist pi rad/s,
+// four times a ship's roll band), is fitted by an autoregressive model of order p,
 //   phi_n = sum_k a_k phi_{n-k} + e_n,
 // with recursive least squares and a forgetting factor (memory of a few minutes, so the model
 // follows a changing sea or loading). Its dominant complex pole pair z = exp((-zeta w_n +/- i
 // w_n sqrt(1-zeta^2)) h) gives the natural frequency and damping; the innovation variance and the
-// other poles give the excitation spectrum S(w) = sigma_e^2 h / (pi |A(e^{i w h})|^2). A future is
-// the same recursion driven by seeded Gaussian innovations of that variance, plus the roll that a
-// change of cargo moment adds: dM h^2 / I, I the ship's total roll inertia (two-way coupling with
-// each forecast member's cargo).
+// other poles give the excitation spectrum S(w) = sigma_e^2 h / (pi |A(e^{i w h})|^2). Mean,
+// variance and sigma_e are exponentially weighted with the same memory and normalised by the
+// sum of the weights (no start-up bias). A future is the same recursion driven by seeded Gaussian
+// innovations scaled so that its stationary variance is the measured roll variance (the fit's
+// shape, the measured level), plus the roll that a change of cargo moment adds (two-way coupling
+// with each forecast member's cargo; static gain dM / (I w_n^2), I the ship's total roll inertia).
 #pragma once
 
 #include <Eigen/Dense>
@@ -23,7 +25,11 @@ namespace holdwatch::predictor {
 
 struct RollIdentificationDef {
   int order = 4;                 ///< AR order p, 2..8
-  double step = 0.25;            ///< resampling step h [s]
+  /// Resampling step h [s]: also the knot spacing of the futures, whose white innovations put a
+  /// flat floor under the spectrum up to pi / h, weighted by w^4 in the roll acceleration the
+  /// cargo feels. On S1 the futures' roll acceleration was 7x the measured (motion filter) one at
+  /// h = 0.25 s, 2.7x at 0.5 s and 1.2-1.5x at 1 s (pi rad/s, still 4x a ship's roll band).
+  double step = 1.0;
   double memory = 300;           ///< RLS memory (1 / (1 - lambda) steps, in seconds) [s]
   double min_history = 60;       ///< identification is trusted after this much data [s]
 };
@@ -68,6 +74,8 @@ class RollIdentifier {
   double next_t_ = 0;       ///< next resampling time [s]
   double last_t_ = -1e300, last_roll_ = 0;
   double innovation_var_ = 0, mean_ = 0, var_ = 0;
+  double weight_ = 0, spread_ = 0;                     ///< sums of the weighted mean and variance
+  double innovation_weight_ = 0, innovation_sum_ = 0;  ///< of the weighted noise variance
   long samples_ = 0, rejected_ = 0;
   bool started_ = false;
 };

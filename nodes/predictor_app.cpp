@@ -334,6 +334,7 @@ void PredictorApp::after_input(double t_now, bool imu_used) {
         const predictor::ForecastResult f = predictor_.forecast();
         stats_.last_forecast_wall_s = f.wall_seconds;
         stats_.forecast_members = f.members;
+        stats_.forecast_members_diverged += static_cast<std::uint64_t>(f.diverged);
         predictor_.take_forecast(f);
         publish_forecast(f);
         predictor_.assess(t);
@@ -385,9 +386,10 @@ void PredictorApp::poll_forecast(bool wait) {
                     ? "ensemble growing back: next " + std::to_string(forecast_members_next_) + " members"
                     : "";
   }
-  f.degraded = degraded_;
+  f.degraded = f.degraded.empty() ? degraded_ : degraded_.empty() ? f.degraded : degraded_ + "; " + f.degraded;
   stats_.last_forecast_wall_s = f.wall_seconds;
   stats_.forecast_members = f.members;
+  stats_.forecast_members_diverged += static_cast<std::uint64_t>(f.diverged);
   predictor_.take_forecast(f);
   publish_forecast(f);
   predictor_.assess(predictor_.time());
@@ -537,6 +539,7 @@ void PredictorApp::publish_diagnostics(double t_now) {
   kv("forecast_budget_s", fmt(0.5 * predictor_.def().forecast.period));
   kv("forecast_members", std::to_string(stats_.forecast_members));
   kv("forecast_degraded", degraded_.empty() ? "no" : degraded_);
+  kv("forecast_members_diverged", std::to_string(stats_.forecast_members_diverged));
   kv("acks", std::to_string(stats_.acks));
   kv("acks_refused", std::to_string(stats_.acks_refused));
   tr::reportHealth(transport_, s);

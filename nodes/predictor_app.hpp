@@ -91,6 +91,7 @@ struct PredictorAppStats {
   double processing_wall_s = 0;     ///< wall time spent in inputs and outputs [s]
   double last_forecast_wall_s = 0;  ///< [s]
   int forecast_members = 0;         ///< ensemble size of the latest forecast
+  std::uint64_t forecast_members_diverged = 0;  ///< members left out as non-finite, all forecasts
 };
 
 class PredictorApp {

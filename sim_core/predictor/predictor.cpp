@@ -456,6 +456,7 @@ ForecastResult Predictor::forecast(int members) {
   struct MemberSeries {
     std::vector<std::vector<double>> liquefied;  // [hold][sample]
     std::vector<double> moment, heel, residual;
+    bool diverged = false;
   };
   std::vector<MemberSeries> series(static_cast<std::size_t>(m_count));
   const RollModelEstimate roll_estimate = roll_id_.estimate();
@@ -583,6 +584,11 @@ ForecastResult Predictor::forecast(int members) {
       // random roll excitation the real cargo does not make.
       double dy = 0, dz = 0, mass = 0;
       shift_now(dy, dz, mass);
+      if (!std::isfinite(dy) || !std::isfinite(dz)) {
+        // A diverged member says nothing about the cargo: it is left out and counted.
+        ms.diverged = true;
+        return;
+      }
       push_shift(dy, dz);
       moment_change = def_.gravity * (-(dy - dy0) * std::cos(x1) + (dz - dz0) * std::sin(x1));
       x0 = x1;
@@ -603,7 +609,20 @@ ForecastResult Predictor::forecast(int members) {
   }
   for (std::thread& th : pool) th.join();
 
-  // Percentiles and crossings.
+  // Percentiles and crossings over the members that stayed finite.
+  const std::size_t launched = series.size();
+  series.erase(std::remove_if(series.begin(), series.end(), [](const MemberSeries& ms) { return ms.diverged; }),
+               series.end());
+  out.diverged = static_cast<int>(launched - series.size());
+  if (out.diverged > 0) {
+    out.degraded = std::to_string(out.diverged) + " of " + std::to_string(m_count) +
+                   " forecast members went non-finite and were left out";
+  }
+  if (series.empty()) {
+    out.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return out;  // not valid: no member to report
+  }
+  const int finite_members = static_cast<int>(series.size());
   out.liquefied.assign(nh, {});
   for (int k = 0; k < samples; ++k) {
     const std::size_t ks = static_cast<std::size_t>(k);
@@ -634,7 +653,7 @@ ForecastResult Predictor::forecast(int members) {
         }
       }
     }
-    c.probability = static_cast<double>(times.size()) / std::max(1, m_count);
+    c.probability = static_cast<double>(times.size()) / finite_members;
     c.time = percentiles(times);
     out.crossings.push_back(c);
   };

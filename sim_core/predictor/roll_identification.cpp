@@ -87,6 +87,10 @@ RollModelEstimate RollIdentifier::estimate() const {
   std::complex<double> best;
   for (int k = 0; k < p; ++k) {
     const std::complex<double> z = poles[k];
+    // Every pole must be stable, the real ones too: a real pole at or beyond 1 (a fit to a
+    // drifting list) made the futures grow without bound until a forecast member's cargo state
+    // went non-finite.
+    if (!(std::abs(z) < 1.0)) return e;
     if (z.imag() <= 1e-9) continue;  // one of each complex pair
     if (std::abs(z) > best_radius) {
       best_radius = std::abs(z);
@@ -115,15 +119,24 @@ RollFuture::RollFuture(const RollIdentifier& id, double total_roll_inertia, std:
   const RollModelEstimate e = id.estimate();
   order_ = id.def().order;
   h_ = id.def().step;
-  for (int k = 0; k < order_; ++k) a_[k] = id.coefficients()[k];
   hist_ = id.recent();
+  // The recursion runs on deviations from the mean list; carry the mean separately.
+  mean_ = e.mean_roll;
+  for (int k = 0; k < RollIdentifier::kMaxOrder; ++k) hist_[k] -= mean_;
+  if (!e.valid) {
+    // Without a trusted (stable) fit the future is the mean list, uncoupled: the coefficients
+    // of an unstable fit would grow without bound.
+    hist_.fill(0.0);
+    return;
+  }
+  for (int k = 0; k < order_; ++k) a_[k] = id.coefficients()[k];
   sigma_ = e.innovation_std;
   // The innovation is scaled so that the futures' stationary variance is the measured roll
   // variance over the memory: the AR fit of a narrow-band roll on a fine step places its poles
   // well but its one-step error poorly (sigma_e is a few per cent of the roll, and a small
   // error of the pole radius changes the variance it implies by a large factor). The stationary
   // variance per unit innovation is the sum of the squared impulse response.
-  if (e.valid && e.roll_std > 0) {
+  if (e.roll_std > 0) {
     std::array<double, RollIdentifier::kMaxOrder> g{};
     g[0] = 1.0;
     double unit_var = 1.0;
@@ -140,16 +153,11 @@ RollFuture::RollFuture(const RollIdentifier& id, double total_roll_inertia, std:
     if (std::isfinite(unit_var) && unit_var > 0) sigma_ = e.roll_std / std::sqrt(unit_var);
   }
   // Input gain of a moment: scaled so that a steady moment lists the ship by exactly
-  // dM / (I w_n^2) = dM / (Delta g GM), the static answer, whatever the fitted order; without a
-  // trusted estimate, the free-inertia response h^2 / I.
+  // dM / (I w_n^2) = dM / (Delta g GM), the static answer, whatever the fitted order.
   double sum_a = 0;
   for (int k = 0; k < order_; ++k) sum_a += a_[k];
   const double inv_i = total_roll_inertia > 0 ? 1.0 / total_roll_inertia : 0.0;
-  input_gain_ = e.valid ? (1.0 - sum_a) * inv_i / (e.natural_frequency * e.natural_frequency)
-                        : h_ * h_ * inv_i;
-  // The recursion runs on deviations from the mean list; carry the mean separately.
-  mean_ = e.mean_roll;
-  for (int k = 0; k < RollIdentifier::kMaxOrder; ++k) hist_[k] -= mean_;
+  input_gain_ = (1.0 - sum_a) * inv_i / (e.natural_frequency * e.natural_frequency);
 }
 
 double RollFuture::advance(double cargo_moment_change) {

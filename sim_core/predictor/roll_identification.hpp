@@ -80,7 +80,8 @@ class RollIdentifier {
   bool started_ = false;
 };
 
-/// One seeded roll future from the identified model.
+/// One seeded roll future from the identified model; without a valid (stable) model, the mean
+/// list.
 class RollFuture {
  public:
   RollFuture(const RollIdentifier& id, double total_roll_inertia, std::uint64_t seed);

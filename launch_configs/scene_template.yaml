@@ -203,7 +203,7 @@ waves:
 #                             # nudging relaxation time [s]; largest saturation change per reading
 #   forecast: {enabled: true, horizon_s: 120, period_s: 30, members: 8, threads: 2, seed: 1,
 #              output_step_s: 2.0}   # horizon, time between forecasts, sampling [s]; ensemble size
-#   roll_identification: {order: 4, step_s: 1.0, memory_s: 300, min_history_s: 60}
+#   roll_identification: {order: 4, step_s: 1.0, memory_s: 300, min_history_s: 30}
 #                             # AR order 2..8, resampling step (also the knot spacing of the
 #                             # roll futures: shorter puts more acceleration noise in them),
 #                             # RLS memory, history before trust [s]

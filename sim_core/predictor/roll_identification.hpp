@@ -31,7 +31,10 @@ struct RollIdentificationDef {
   /// h = 0.25 s, 2.7x at 0.5 s and 1.2-1.5x at 1 s (pi rad/s, still 4x a ship's roll band).
   double step = 1.0;
   double memory = 300;           ///< RLS memory (1 / (1 - lambda) steps, in seconds) [s]
-  double min_history = 60;       ///< identification is trusted after this much data [s]
+  /// Identification is trusted after this much data [s]: 30 resampled values at the default
+  /// step, two to three roll periods. (At 60 s the first forecast, and with it the first
+  /// forecast warning, came at 64 s, after S1's wet hold had liquefied in two of four seas.)
+  double min_history = 30;
 };
 
 struct RollModelEstimate {

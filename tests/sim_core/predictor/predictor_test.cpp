@@ -216,6 +216,47 @@ TEST(Predictor, ForecastIsWellFormedDeterministicAndLeavesTheNowcastAlone) {
   EXPECT_GT(a.wall_seconds, 0.0);
 }
 
+// The forecast from a nowcast must liquefy at the rate the nowcast goes on to liquefy at under
+// the same kind of sea. (The roll futures once rolled at ~40 % of the measured roll: the
+// identifier's weighted variance was started from zero, and the forecast liquefied S1's wet hold
+// at a third of the nowcast's rate.) The nowcast goes on with three sea seeds; the forecast's
+// median increase over the horizon must lie within the spread those three give, widened by
+// half the mean increase (the DEM bed is chaotic, one realisation is not the mean).
+TEST(Predictor, ForecastLiquefiesAtTheRateTheNowcastGoesOnAt) {
+  PredictorDef def = v4_predictor(0.5);
+  def.roll_identification.step = 0.2;  // 6 knots a roll period, as the default 1 s on a ship
+  def.forecast.horizon = 6;
+  def.forecast.members = 8;
+  Predictor p(def);
+  Random rng(11);
+  double t = 0, phi = 0, rate = 0;
+  feed_random_roll(p, 8, t, rng, phi, rate);
+  ASSERT_TRUE(p.roll_identifier().estimate().valid);
+  const double start = p.nowcast()[0].liquefied_fraction;
+  ASSERT_LT(start, 0.6) << "the bed must still have room to liquefy";
+  const ForecastResult f = p.forecast();
+  ASSERT_TRUE(f.valid);
+  const double forecast_rise = f.liquefied[0].back().p50 - start;
+  double lo = 1e9, hi = -1e9, mean = 0;
+  for (int seed = 0; seed < 3; ++seed) {
+    Predictor q(p);
+    Random sea(100 + seed);
+    double tq = t, phq = phi, rq = rate;
+    feed_random_roll(q, def.forecast.horizon, tq, sea, phq, rq);
+    const double rise = q.nowcast()[0].liquefied_fraction - start;
+    lo = std::min(lo, rise);
+    hi = std::max(hi, rise);
+    mean += rise / 3;
+  }
+  std::printf("liquefied at the start %.3f; rise over %.0f s: forecast p50 %.3f (p10 %.3f, p90 %.3f), nowcast "
+              "continued %.3f..%.3f (mean %.3f)\n",
+              start, def.forecast.horizon, forecast_rise, f.liquefied[0].back().p10 - start,
+              f.liquefied[0].back().p90 - start, lo, hi, mean);
+  ASSERT_GT(mean, 0.05) << "the continued nowcast must liquefy measurably";
+  EXPECT_GT(forecast_rise, lo - 0.5 * mean);
+  EXPECT_LT(forecast_rise, hi + 0.5 * mean);
+}
+
 TEST(Predictor, BadInputIsRefusedAndTheStateStaysFinite) {
   Predictor p(v4_predictor(0.5));
   Random rng(5);

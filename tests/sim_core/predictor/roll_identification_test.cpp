@@ -68,6 +68,35 @@ TEST(RollIdentification, BadSamplesAreCountedAndIgnored) {
   EXPECT_EQ(id.rejected_samples(), 4);
 }
 
+// A roll on a growing list (a cargo that keeps shifting) fits a real pole beyond 1. Only the
+// complex poles were checked once; the futures of such a fit grow without bound, and in a long
+// soak a forecast member's cargo state went non-finite. Now the fit is not trusted, and a future
+// from it stays at the mean list.
+TEST(RollIdentification, AFitWithAnUnstableRealPoleIsNotTrusted) {
+  RollIdentifier id;
+  bool unstable_seen = false;
+  for (int k = 0; k <= 20 * 240; ++k) {
+    const double t = 0.05 * k;
+    id.add(t, 0.02 * std::sin(0.5 * t) + 0.002 * std::exp(t / 40));
+    if (t < 60 || k % 20) continue;
+    // Largest pole modulus of the fit, from the companion matrix as the estimate does.
+    const int p = id.def().order;
+    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(p, p);
+    for (int j = 0; j < p; ++j) c(0, j) = id.coefficients()[j];
+    for (int j = 1; j < p; ++j) c(j, j - 1) = 1.0;
+    const double radius = c.eigenvalues().cwiseAbs().maxCoeff();
+    if (radius >= 1.0) {
+      unstable_seen = true;
+      EXPECT_FALSE(id.estimate().valid) << "t = " << t << " s, pole modulus " << radius;
+      RollFuture f(id, 1e10, 3);
+      double phi = 0;
+      for (int n = 0; n < 600; ++n) phi = f.advance(0.0);
+      EXPECT_NEAR(phi, id.estimate().mean_roll, 1e-12) << "an untrusted fit's future is the mean list";
+    }
+  }
+  EXPECT_TRUE(unstable_seen) << "the case must produce an unstable fit";
+}
+
 TEST(RollFuture, SpreadMatchesTheIdentifiedVarianceAndCargoMomentListsTheShip) {
   Oscillator osc{0.45, 0.05, 0.01};
   RollIdentifier id;

@@ -78,32 +78,59 @@ RollModelEstimate RollIdentifier::estimate() const {
   e.innovation_std = std::sqrt(innovation_var_);
   const int p = def_.order;
   if (static_cast<double>(samples_) * def_.step < def_.min_history) return e;
-  // Poles: eigenvalues of the companion matrix of z^p - a1 z^{p-1} - ... - ap.
-  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(p, p);
-  for (int k = 0; k < p; ++k) companion(0, k) = theta_[k];
-  for (int k = 1; k < p; ++k) companion(k, k - 1) = 1.0;
-  const Eigen::VectorXcd poles = companion.eigenvalues();
+  const Eigen::VectorXcd poles = stable_poles();
   double best_radius = -1;
   std::complex<double> best;
   for (int k = 0; k < p; ++k) {
     const std::complex<double> z = poles[k];
-    // Every pole must be stable, the real ones too: a real pole at or beyond 1 (a fit to a
-    // drifting list) made the futures grow without bound until a forecast member's cargo state
-    // went non-finite.
-    if (!(std::abs(z) < 1.0)) return e;
     if (z.imag() <= 1e-9) continue;  // one of each complex pair
     if (std::abs(z) > best_radius) {
       best_radius = std::abs(z);
       best = z;
     }
   }
-  if (best_radius <= 0 || best_radius >= 1.0) return e;  // no stable oscillatory pole
+  if (best_radius <= 0) return e;  // no oscillatory pole
   const std::complex<double> s = std::log(best) / def_.step;
   const double wn = std::abs(s);
   e.natural_frequency = wn;
   e.damping_ratio = -s.real() / wn;
   e.valid = std::isfinite(wn) && wn > 0;
   return e;
+}
+
+Eigen::VectorXcd RollIdentifier::stable_poles() const {
+  // Eigenvalues of the companion matrix of z^p - a1 z^{p-1} - ... - ap.
+  const int p = def_.order;
+  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(p, p);
+  for (int k = 0; k < p; ++k) companion(0, k) = std::isfinite(theta_[k]) ? theta_[k] : 0.0;
+  for (int k = 1; k < p; ++k) companion(k, k - 1) = 1.0;
+  Eigen::VectorXcd poles = companion.eigenvalues();
+  // A pole beyond the unit circle is reflected into it (1 / conj z keeps the shape of the
+  // spectrum) and none stays closer to it than kMaxPoleRadius. Fits to a drifting list put a
+  // real pole beyond 1, fits to a regular (pure sine) roll leave the poles the data does not
+  // determine anywhere; a future on such a fit grew without bound, and in a long soak a
+  // forecast member's cargo state went non-finite.
+  for (int k = 0; k < p; ++k) {
+    std::complex<double> z = poles[k];
+    if (std::abs(z) > 1.0) z = 1.0 / std::conj(z);
+    if (std::abs(z) > kMaxPoleRadius) z *= kMaxPoleRadius / std::abs(z);
+    poles[k] = z;
+  }
+  return poles;
+}
+
+std::array<double, RollIdentifier::kMaxOrder> RollIdentifier::stable_coefficients() const {
+  const int p = def_.order;
+  const Eigen::VectorXcd poles = stable_poles();
+  // prod_k (z - z_k) = z^p + c_1 z^{p-1} + ... + c_p, and a_j = -c_j.
+  std::array<std::complex<double>, kMaxOrder + 1> c{};
+  c[0] = 1.0;
+  for (int k = 0; k < p; ++k) {
+    for (int j = k + 1; j >= 1; --j) c[j] -= poles[k] * c[j - 1];
+  }
+  std::array<double, kMaxOrder> a{};
+  for (int j = 1; j <= p; ++j) a[j - 1] = -c[j].real();
+  return a;
 }
 
 double RollIdentifier::spectrum(double omega) const {
@@ -124,12 +151,12 @@ RollFuture::RollFuture(const RollIdentifier& id, double total_roll_inertia, std:
   mean_ = e.mean_roll;
   for (int k = 0; k < RollIdentifier::kMaxOrder; ++k) hist_[k] -= mean_;
   if (!e.valid) {
-    // Without a trusted (stable) fit the future is the mean list, uncoupled: the coefficients
-    // of an unstable fit would grow without bound.
+    // Without a trusted fit (too little history, or no oscillatory pole) the future is the
+    // mean list, uncoupled.
     hist_.fill(0.0);
     return;
   }
-  for (int k = 0; k < order_; ++k) a_[k] = id.coefficients()[k];
+  a_ = id.stable_coefficients();
   sigma_ = e.innovation_std;
   // The innovation is scaled so that the futures' stationary variance is the measured roll
   // variance over the memory: the AR fit of a narrow-band roll on a fine step places its poles

@@ -63,6 +63,12 @@ class RollIdentifier {
   /// Latest resampled roll values, newest first (the forecast's initial condition).
   std::array<double, kMaxOrder> recent() const;
   const Eigen::VectorXd& coefficients() const { return theta_; }
+  /// The fit's poles moved inside the unit circle (reflected, and at most kMaxPoleRadius from
+  /// the origin), and the AR coefficients of those poles (first `order` entries): what the
+  /// estimate and the futures use.
+  Eigen::VectorXcd stable_poles() const;
+  std::array<double, kMaxOrder> stable_coefficients() const;
+  static constexpr double kMaxPoleRadius = 0.999;
   double last_time() const { return last_t_; }
 
  private:
@@ -83,8 +89,8 @@ class RollIdentifier {
   bool started_ = false;
 };
 
-/// One seeded roll future from the identified model; without a valid (stable) model, the mean
-/// list.
+/// One seeded roll future from the identified model (its stable poles); without a valid
+/// model, the mean list.
 class RollFuture {
  public:
   RollFuture(const RollIdentifier& id, double total_roll_inertia, std::uint64_t seed);

@@ -2,6 +2,7 @@
 // statistics of the seeded futures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim_core/common/random.hpp"
@@ -68,33 +69,40 @@ TEST(RollIdentification, BadSamplesAreCountedAndIgnored) {
   EXPECT_EQ(id.rejected_samples(), 4);
 }
 
-// A roll on a growing list (a cargo that keeps shifting) fits a real pole beyond 1. Only the
-// complex poles were checked once; the futures of such a fit grow without bound, and in a long
-// soak a forecast member's cargo state went non-finite. Now the fit is not trusted, and a future
-// from it stays at the mean list.
-TEST(RollIdentification, AFitWithAnUnstableRealPoleIsNotTrusted) {
-  RollIdentifier id;
-  bool unstable_seen = false;
-  for (int k = 0; k <= 20 * 240; ++k) {
-    const double t = 0.05 * k;
-    id.add(t, 0.02 * std::sin(0.5 * t) + 0.002 * std::exp(t / 40));
-    if (t < 60 || k % 20) continue;
-    // Largest pole modulus of the fit, from the companion matrix as the estimate does.
+// A roll on a growing list (a cargo that keeps shifting) fits a real pole beyond 1, and a pure
+// sine leaves the poles it does not determine anywhere. Only the complex poles were checked
+// once; the futures of such a fit grew without bound, and in a long soak a forecast member's
+// cargo state went non-finite. The poles the estimate and the futures use lie inside the unit
+// circle, and the futures stay within a few roll deviations of the mean list.
+TEST(RollIdentification, UnstablePolesAreMovedInsideAndTheFuturesStayBounded) {
+  const auto largest_fitted_pole = [](const RollIdentifier& id) {
     const int p = id.def().order;
     Eigen::MatrixXd c = Eigen::MatrixXd::Zero(p, p);
     for (int j = 0; j < p; ++j) c(0, j) = id.coefficients()[j];
     for (int j = 1; j < p; ++j) c(j, j - 1) = 1.0;
-    const double radius = c.eigenvalues().cwiseAbs().maxCoeff();
-    if (radius >= 1.0) {
+    return c.eigenvalues().cwiseAbs().maxCoeff();
+  };
+  for (int roll_case = 0; roll_case < 2; ++roll_case) {
+    RollIdentifier id;
+    bool unstable_seen = false;
+    for (int k = 0; k <= 20 * 240; ++k) {
+      const double t = 0.05 * k;
+      const double list = roll_case == 0 ? 0.002 * std::exp(t / 40) : 0.02;
+      id.add(t, 0.05 * std::sin(0.7 * t) + list);
+      if (t < 60 || k % 200) continue;
+      if (largest_fitted_pole(id) < 1.0) continue;
       unstable_seen = true;
-      EXPECT_FALSE(id.estimate().valid) << "t = " << t << " s, pole modulus " << radius;
-      RollFuture f(id, 1e10, 3);
-      double phi = 0;
-      for (int n = 0; n < 600; ++n) phi = f.advance(0.0);
-      EXPECT_NEAR(phi, id.estimate().mean_roll, 1e-12) << "an untrusted fit's future is the mean list";
+      const RollModelEstimate e = id.estimate();
+      EXPECT_LT(id.stable_poles().cwiseAbs().maxCoeff(), 1.0);
+      for (int m = 0; m < 4; ++m) {
+        RollFuture f(id, 1e10, 3 + m);
+        double worst = 0;
+        for (int n = 0; n < 600; ++n) worst = std::max(worst, std::abs(f.advance(0.0) - e.mean_roll));
+        EXPECT_LT(worst, 6 * e.roll_std + 0.05) << "case " << roll_case << ", t = " << t << " s";
+      }
     }
+    EXPECT_TRUE(unstable_seen) << "case " << roll_case << " must produce a fit with a pole at or beyond 1";
   }
-  EXPECT_TRUE(unstable_seen) << "the case must produce an unstable fit";
 }
 
 TEST(RollFuture, SpreadMatchesTheIdentifiedVarianceAndCargoMomentListsTheShip) {

@@ -275,14 +275,18 @@ int forecast_command(const std::vector<std::string>& args) {
   const double one_wall = std::chrono::duration<double>(Clock::now() - f1).count();
   const double one_cpu = static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC;
   const auto f8 = Clock::now();
+  const std::clock_t c8 = std::clock();
   const predictor::ForecastResult r8 = p.forecast(8);
   const double eight_wall = std::chrono::duration<double>(Clock::now() - f8).count();
+  const double eight_cpu = static_cast<double>(std::clock() - c8) / CLOCKS_PER_SEC;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   std::printf("forecast: 1 member over %.0f s in %.3f s wall, %.3f s CPU: %.0fx real time on one core by CPU time "
               "(%.0fx by wall time; target >= 250x)\n",
               r1.horizon, one_wall, one_cpu, r1.horizon / one_cpu, r1.horizon / one_wall);
-  std::printf("forecast: %d members over %.0f s on %d threads (%u cores) in %.3f s wall (target <= 2 s)\n", r8.members,
-              r8.horizon, s.predictor->forecast.threads, cores, eight_wall);
+  std::printf("forecast: %d members over %.0f s on %d threads (%u cores) in %.3f s wall (target <= 2 s), %.3f s CPU "
+              "(%.3f s a core when both are free)\n",
+              r8.members, r8.horizon, s.predictor->forecast.threads, cores, eight_wall, eight_cpu,
+              eight_cpu / std::max(1, std::min<int>(s.predictor->forecast.threads, static_cast<int>(cores))));
   for (const predictor::ThresholdCrossing& c : r8.crossings) {
     std::printf("  P(%s) = %.2f, time p50 %.0f s\n", c.name.c_str(), c.probability, c.time.p50);
   }

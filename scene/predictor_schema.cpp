@@ -116,7 +116,8 @@ void read_predictor(YamlReader& root, Scene& scene) {
   def.roll_identification.order = static_cast<int>(rr.integer("order", 4, 2, 8));
   def.roll_identification.step = rr.number("step_s", predictor::RollIdentificationDef{}.step, Range::positive());
   def.roll_identification.memory = rr.number("memory_s", 300.0, Range::positive());
-  def.roll_identification.min_history = rr.number("min_history_s", predictor::RollIdentificationDef{}.min_history, Range::non_negative());
+  def.roll_identification.min_history =
+      rr.number("min_history_s", predictor::RollIdentificationDef{}.min_history, Range::non_negative());
   rr.finish();
   if (def.roll_identification.memory <= def.roll_identification.step) {
     throw SceneError(r.file(), "predictor.roll_identification.memory_s", "must exceed step_s");

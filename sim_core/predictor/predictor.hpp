@@ -169,8 +169,8 @@ struct ForecastResult {
   std::vector<Percentiles> residual_area;           ///< [m rad]
   std::vector<ThresholdCrossing> crossings;
   double wall_seconds = 0;
-  int diverged = 0;          ///< members whose cargo state went non-finite, left out of the statistics
-  std::string degraded;      ///< non-empty when the budget forced a smaller forecast or members diverged
+  int diverged = 0;          ///< members gone non-finite, left out of the statistics
+  std::string degraded;      ///< non-empty: the budget forced a smaller forecast, or members diverged
 };
 
 struct PredictorHealth {

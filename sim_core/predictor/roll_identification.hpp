@@ -10,10 +10,11 @@
 // other poles give the excitation spectrum S(w) = sigma_e^2 h / (pi |A(e^{i w h})|^2). Mean,
 // variance and sigma_e are exponentially weighted with the same memory and normalised by the
 // sum of the weights (no start-up bias). Estimate and futures use the fit's poles moved inside
-// the unit circle (reflected, at most 0.999). A future is the same recursion driven by seeded Gaussian
-// innovations scaled so that its stationary variance is the measured roll variance (the fit's
-// shape, the measured level), plus the roll that a change of cargo moment adds (two-way coupling
-// with each forecast member's cargo; static gain dM / (I w_n^2), I the ship's total roll inertia).
+// the unit circle (reflected, at most 0.999). A future is the same recursion driven by seeded
+// Gaussian innovations scaled so that its stationary variance is the measured roll variance (the
+// fit's shape, the measured level), plus the roll that a change of cargo moment adds (two-way
+// coupling with each forecast member's cargo; static gain dM / (I w_n^2), I the ship's total
+// roll inertia).
 #pragma once
 
 #include <Eigen/Dense>

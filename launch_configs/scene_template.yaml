@@ -212,6 +212,9 @@ waves:
 #     liquefied_fraction: 0.5       # warning: liquefied fraction [-]
 #     forecast_probability: 0.5     # warning: P(liquefied within the horizon) [-]
 #     heel_forecast_probability: 0.3  # warning: P(heel beyond the limit within the horizon) [-]
+#     heel_alarm_probability: 0.5   # that warning becomes an alarm at this P [-] ...
+#     heel_alarm_within_s: 30       # ... with the members' median time to the limit this near [s]
+#                                   # (0: never; the heel goes from 5 deg to capsizing in seconds)
 #     heel_limit_deg: 12            # alarm: static heel from the cargo shift [deg]
 #     residual_area_min_m_rad: 0.075  # alarm: residual area [m rad]
 #     min_on_time_s: 5              # a condition must hold this long to raise [s]

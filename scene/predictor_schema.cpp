@@ -128,6 +128,12 @@ void read_predictor(YamlReader& root, Scene& scene) {
   def.alerts.liquefied_fraction = th.number("liquefied_fraction", 0.5, Range::open_closed(0.0, 1.0));
   def.alerts.forecast_probability = th.number("forecast_probability", 0.5, Range::open_closed(0.0, 1.0));
   def.alerts.heel_forecast_probability = th.number("heel_forecast_probability", 0.3, Range::open_closed(0.0, 1.0));
+  def.alerts.heel_alarm_probability = th.number("heel_alarm_probability", 0.5, Range::open_closed(0.0, 1.0));
+  def.alerts.heel_alarm_within = th.number("heel_alarm_within_s", 30.0, Range::non_negative());
+  if (def.alerts.heel_alarm_probability < def.alerts.heel_forecast_probability) {
+    throw SceneError(r.file(), "predictor.alerts.heel_alarm_probability",
+                     "must be at least heel_forecast_probability (the alarm escalates that warning)");
+  }
   def.alerts.heel_limit = th.number("heel_limit_deg", 12.0, Range::open_closed(0.0, 90.0)) * kDeg;
   def.alerts.residual_area_min = th.number("residual_area_min_m_rad", 0.075, Range::positive());
   def.alerts.min_on_time = th.number("min_on_time_s", 5.0, Range::non_negative());

@@ -31,8 +31,8 @@ int AlertManager::add_rule(const AlertRule& r) {
   if (!hysteresis_ok) {
     throw std::invalid_argument("alert rule " + r.id + ": clear_threshold must be on the safe side of threshold");
   }
-  if (r.min_on_time < 0 || r.min_off_time < 0 || r.silence_time < 0 ||
-      !std::isfinite(r.threshold) || !std::isfinite(r.clear_threshold)) {
+  if (r.min_on_time < 0 || r.min_off_time < 0 || r.silence_time < 0 || !std::isfinite(r.imminent_within) ||
+      !std::isfinite(r.threshold) || !std::isfinite(r.clear_threshold) || !std::isfinite(r.imminent_threshold)) {
     throw std::invalid_argument("alert rule " + r.id + ": times must be >= 0 and thresholds finite");
   }
   for (const AlertRule& other : rules_) {
@@ -113,6 +113,19 @@ void AlertManager::update(int i, double t, double value, double time_to_breach, 
     const bool acknowledged = a.state == AlertState::kActiveAcknowledged;
     set_state(i, acknowledged ? AlertState::kNormal : AlertState::kRectifiedUnacknowledged, t);
     if (acknowledged) a.priority = r.priority;
+  }
+  const bool imminent = r.imminent_within > 0 && time_to_breach <= r.imminent_within &&
+                        (r.higher_is_worse ? value >= r.imminent_threshold : value <= r.imminent_threshold);
+  if (rs.condition && imminent && a.priority == AlertPriority::kWarning) {
+    a.priority = AlertPriority::kAlarm;
+    ++a.escalation_count;
+    update_text(i);
+    if (a.state == AlertState::kActiveUnacknowledged) {
+      rs.unack_since = t;
+      revise(i, t);
+    } else {
+      set_state(i, AlertState::kActiveUnacknowledged, t);
+    }
   }
   tick(t);
 }

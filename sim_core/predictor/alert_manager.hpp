@@ -15,6 +15,11 @@
 //   rectified-unacknowledged -> normal          (acknowledged)
 //   active-acknowledged -> normal               (cleared)
 // A warning left unacknowledged for the escalation time becomes an alarm (escalation counter +1).
+// A warning whose forecast says the breach is imminent becomes an alarm too: the value at or past
+// the rule's imminent threshold with a forecast time to breach within `imminent_within` (an
+// acknowledged warning then sounds again as an unacknowledged alarm). This is how a forecast
+// warns with alarm priority before the watched quantity itself is past its limit: a cargo shift
+// takes a ship from 5 deg to capsizing in seconds, so an alarm on the heel itself comes too late.
 // Every change of state, priority or text increments the alert's revision counter.
 #pragma once
 
@@ -51,6 +56,8 @@ struct AlertRule {
   double min_off_time = 30;    ///< and on the safe side this long to clear [s]
   double escalation_time = 300;  ///< unacknowledged warning -> alarm after this [s]; <= 0 never
   double silence_time = 30;      ///< a silenced alarm sounds again after this [s]
+  double imminent_threshold = 0;  ///< value at or past which an imminent breach is an alarm [unit]
+  double imminent_within = 0;     ///< forecast time to breach at or under which it is imminent [s]; <= 0 never
 };
 
 /// The alert of a rule as the bridge sees it.

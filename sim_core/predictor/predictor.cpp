@@ -78,7 +78,8 @@ void Predictor::add_alert_rules() {
   const AlertThresholds& a = def_.alerts;
   const auto rule = [&](const std::string& id, int code, int instance, const std::string& title,
                         const std::string& quantity, const std::string& unit, AlertPriority priority,
-                        bool higher, double threshold, double clear) {
+                        bool higher, double threshold, double clear, double imminent_threshold = 0,
+                        double imminent_within = 0) {
     AlertRule r;
     r.id = id;
     r.code = code;
@@ -93,6 +94,8 @@ void Predictor::add_alert_rules() {
     r.min_on_time = a.min_on_time;
     r.min_off_time = a.min_off_time;
     r.escalation_time = a.escalation_time;
+    r.imminent_threshold = imminent_threshold;
+    r.imminent_within = imminent_within;
     return alerts_.add_rule(r);
   };
   for (const MonitoredHoldDef& h : def_.holds) {
@@ -118,7 +121,7 @@ void Predictor::add_alert_rules() {
   rule_heel_forecast_ = rule("heel_forecast", 9104, 0, "HEEL FROM CARGO SHIFT FORECAST",
                              "probability of a heel beyond the limit within the horizon", "",
                              AlertPriority::kWarning, true, a.heel_forecast_probability,
-                             0.5 * a.heel_forecast_probability);
+                             0.5 * a.heel_forecast_probability, a.heel_alarm_probability, a.heel_alarm_within);
   rule_heel_ = rule("heel_from_cargo_shift", 9105, 0, "HEEL FROM CARGO SHIFT", "static heel from the cargo shift",
                     "rad", AlertPriority::kAlarm, true, a.heel_limit, 0.8 * a.heel_limit);
   rule_residual_ = rule("residual_stability", 9106, 0, "RESIDUAL STABILITY LOW",

@@ -103,6 +103,11 @@ struct AlertThresholds {
   double liquefied_fraction = 0.5;     ///< warning: hold liquefied [-]
   double forecast_probability = 0.5;   ///< warning: P(liquefied within horizon) [-]
   double heel_forecast_probability = 0.3;  ///< warning: P(heel > limit within horizon) [-]
+  /// The heel forecast warning becomes an alarm once P(heel > limit within the horizon) is at
+  /// least heel_alarm_probability and the members' median time to the limit is within
+  /// heel_alarm_within [s] (<= 0: never): the heel itself goes from 5 deg to capsizing in seconds.
+  double heel_alarm_probability = 0.5;
+  double heel_alarm_within = 30;
   double heel_limit = 0.2094;          ///< alarm: static heel from cargo shift [rad] (12 deg)
   double residual_area_min = 0.075;    ///< alarm [m rad]
   double min_on_time = 5;              ///< [s]

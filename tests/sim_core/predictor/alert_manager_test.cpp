@@ -142,5 +142,70 @@ TEST(AlertManager, ChangedListReportsEachRevisionOnce) {
   EXPECT_TRUE(m.take_changed().empty());
 }
 
+AlertRule heel_forecast_rule() {
+  AlertRule r;
+  r.id = "heel_forecast";
+  r.title = "HEEL FROM CARGO SHIFT FORECAST";
+  r.quantity = "probability of a heel beyond the limit within the horizon";
+  r.priority = AlertPriority::kWarning;
+  r.threshold = 0.3;
+  r.clear_threshold = 0.15;
+  r.min_on_time = 5;
+  r.min_off_time = 30;
+  r.escalation_time = 300;
+  r.imminent_threshold = 0.5;
+  r.imminent_within = 30;
+  return r;
+}
+
+TEST(AlertManager, ImminentForecastBreachRaisesTheWarningToAnAlarm) {
+  AlertManager m;
+  const int i = m.add_rule(heel_forecast_rule());
+  // Likely (P 0.75) but not soon: a warning.
+  for (int k = 0; k <= 5; ++k) m.update(i, k, 0.75, 60.0 - k, "");
+  EXPECT_EQ(m.alerts()[i].state, AlertState::kActiveUnacknowledged);
+  EXPECT_EQ(m.alerts()[i].priority, AlertPriority::kWarning);
+  ASSERT_TRUE(m.command("heel_forecast", 0, AckCommand::kAcknowledge, 6).accepted);
+  // Soon but unlikely (P 0.375, under the imminent threshold): still a warning.
+  m.update(i, 7, 0.375, 10, "");
+  EXPECT_EQ(m.alerts()[i].priority, AlertPriority::kWarning);
+  EXPECT_EQ(m.alerts()[i].state, AlertState::kActiveAcknowledged);
+  // Likely and within 30 s: an alarm, unacknowledged again although the warning was acknowledged.
+  m.update(i, 8, 0.625, 29, "");
+  const Alert& a = m.alerts()[i];
+  EXPECT_EQ(a.priority, AlertPriority::kAlarm);
+  EXPECT_EQ(a.state, AlertState::kActiveUnacknowledged);
+  EXPECT_EQ(a.escalation_count, 1);
+  EXPECT_NE(a.text.find("forecast to cross in 29 s"), std::string::npos) << a.text;
+  // It stays an alarm (once per situation) until it clears and is acknowledged.
+  const int revision = a.revision;
+  m.update(i, 9, 0.625, 28, "");
+  EXPECT_EQ(m.alerts()[i].revision, revision);
+  for (int k = 10; k <= 41; ++k) m.update(i, k, 0.0, kInf, "");
+  EXPECT_EQ(m.alerts()[i].state, AlertState::kRectifiedUnacknowledged);
+  ASSERT_TRUE(m.command("heel_forecast", 0, AckCommand::kAcknowledge, 42).accepted);
+  EXPECT_EQ(m.alerts()[i].state, AlertState::kNormal);
+  EXPECT_EQ(m.alerts()[i].priority, AlertPriority::kWarning);
+}
+
+TEST(AlertManager, ImminenceNeedsAFiniteTimeToBreachAndIsOffByDefault) {
+  AlertManager m;
+  const int forecast = m.add_rule(heel_forecast_rule());
+  AlertRule plain = heel_forecast_rule();
+  plain.instance = 1;
+  plain.imminent_within = 0;
+  const int off = m.add_rule(plain);
+  for (int k = 0; k <= 6; ++k) {
+    m.update(forecast, k, 1.0, kInf, "");
+    m.update(off, k, 1.0, 0.0, "");
+  }
+  EXPECT_EQ(m.alerts()[forecast].priority, AlertPriority::kWarning);
+  EXPECT_EQ(m.alerts()[off].priority, AlertPriority::kWarning);
+  AlertRule bad = heel_forecast_rule();
+  bad.instance = 2;
+  bad.imminent_within = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(m.add_rule(bad), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace holdwatch::predictor

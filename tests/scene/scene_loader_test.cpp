@@ -195,3 +195,24 @@ TEST(LiquefactionSchema, ReadsTheComponentAndRefusesBadValues) {
 
 }  // namespace
 }  // namespace holdwatch::scene
+
+namespace holdwatch::scene {
+namespace {
+
+TEST(PredictorSchema, HeelAlarmEscalatesTheHeelForecastWarningSoItsProbabilityIsNotBelowIt) {
+  const std::string s1 = kSourceDir + "/launch_configs/scenes/s1_supramax_heel.yaml";
+  const Scene s = load_scene(s1, {parse_override("predictor.alerts.heel_alarm_within_s=45")});
+  ASSERT_TRUE(s.predictor);
+  EXPECT_EQ(s.predictor->alerts.heel_alarm_within, 45.0);
+  EXPECT_EQ(s.predictor->alerts.heel_alarm_probability, 0.5);
+  try {
+    load_scene(s1, {parse_override("predictor.alerts.heel_alarm_probability=0.2")});
+    FAIL() << "expected an error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key_path(), "predictor.alerts.heel_alarm_probability") << e.what();
+    EXPECT_NE(e.reason().find("heel_forecast_probability"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace holdwatch::scene

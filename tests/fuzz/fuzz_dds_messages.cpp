@@ -13,43 +13,31 @@
 
 #include "nodes/transport/dds_converters.hpp"
 #include "nodes/transport/dds_safe_pubsub.hpp"
+#include "tests/fuzz/fuzz_message_dispatch.hpp"
 
 namespace {
 
 namespace tr = holdwatch::nodes::transport;
 namespace dt = ::holdwatch_dds;
 
-template <class T, class PubSub>
+template <class PubSub>
 void decode(const std::uint8_t* data, std::size_t size) {
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   if (size) std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
   tr::SafePubSubType<PubSub> type;
-  T m;
+  typename PubSub::type m;
   if (!type.deserialize(&payload, &m)) return;
-  try {
-    tr::DdsConverter::fromMessage(m);
-  } catch (const std::invalid_argument&) {
-    // A value the plain message cannot hold: refused.
-  }
+  holdwatch::fuzz::convert_or_refuse<tr::DdsConverter>(m);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size < 1 || size > (1u << 20)) return 0;
-  const std::uint8_t* p = data + 1;
-  const std::size_t n = size - 1;
-  switch (data[0] % 9) {
-    case 0: decode<dt::sensor_msgs::Imu, dt::sensor_msgs::ImuPubSubType>(p, n); break;
-    case 1: decode<dt::sensor_msgs::FluidPressure, dt::sensor_msgs::FluidPressurePubSubType>(p, n); break;
-    case 2: decode<dt::diagnostic_msgs::DiagnosticArray, dt::diagnostic_msgs::DiagnosticArrayPubSubType>(p, n); break;
-    case 3: decode<dt::rosgraph_msgs::Clock, dt::rosgraph_msgs::ClockPubSubType>(p, n); break;
-    case 4: decode<dt::holdwatch_msgs::CargoState, dt::holdwatch_msgs::CargoStatePubSubType>(p, n); break;
-    case 5: decode<dt::holdwatch_msgs::CargoForecast, dt::holdwatch_msgs::CargoForecastPubSubType>(p, n); break;
-    case 6: decode<dt::holdwatch_msgs::StabilityWarning, dt::holdwatch_msgs::StabilityWarningPubSubType>(p, n); break;
-    case 7: decode<dt::holdwatch_msgs::StabilityAck, dt::holdwatch_msgs::StabilityAckPubSubType>(p, n); break;
-    default: decode<dt::holdwatch_msgs::Truth, dt::holdwatch_msgs::TruthPubSubType>(p, n); break;
-  }
-  return 0;
+  namespace hm = dt::holdwatch_msgs;
+  return holdwatch::fuzz::decode_picked_type<
+      dt::sensor_msgs::ImuPubSubType, dt::sensor_msgs::FluidPressurePubSubType,
+      dt::diagnostic_msgs::DiagnosticArrayPubSubType, dt::rosgraph_msgs::ClockPubSubType, hm::CargoStatePubSubType,
+      hm::CargoForecastPubSubType, hm::StabilityWarningPubSubType, hm::StabilityAckPubSubType, hm::TruthPubSubType>(
+      data, size, [](auto tag, const std::uint8_t* p, std::size_t n) { decode<typename decltype(tag)::type>(p, n); });
 }

@@ -11,6 +11,7 @@
 
 #include "nodes/transport/wire_check.hpp"
 #include "nodes/transport/lcm_converters.hpp"
+#include "tests/fuzz/fuzz_message_dispatch.hpp"
 
 namespace {
 
@@ -26,29 +27,14 @@ void decode(const std::uint8_t* data, std::size_t size) {
   L m;
   // The check passed, so the decoder must accept the bytes.
   if (m.decode(buf.data(), 0, static_cast<int>(buf.size())) < 0) __builtin_trap();
-  try {
-    tr::LcmConverter::fromMessage(m);
-  } catch (const std::invalid_argument&) {
-    // A value the plain message cannot hold: refused.
-  }
+  holdwatch::fuzz::convert_or_refuse<tr::LcmConverter>(m);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size < 1 || size > (1u << 20)) return 0;
-  const std::uint8_t* p = data + 1;
-  const std::size_t n = size - 1;
-  switch (data[0] % 9) {
-    case 0: decode<holdwatch_lcm::Imu>(p, n); break;
-    case 1: decode<holdwatch_lcm::FluidPressure>(p, n); break;
-    case 2: decode<holdwatch_lcm::DiagnosticArray>(p, n); break;
-    case 3: decode<holdwatch_lcm::Clock>(p, n); break;
-    case 4: decode<holdwatch_lcm::CargoState>(p, n); break;
-    case 5: decode<holdwatch_lcm::CargoForecast>(p, n); break;
-    case 6: decode<holdwatch_lcm::StabilityWarning>(p, n); break;
-    case 7: decode<holdwatch_lcm::StabilityAck>(p, n); break;
-    default: decode<holdwatch_lcm::Truth>(p, n); break;
-  }
-  return 0;
+  using namespace holdwatch_lcm;
+  return holdwatch::fuzz::decode_picked_type<Imu, FluidPressure, DiagnosticArray, Clock, CargoState, CargoForecast,
+                                             StabilityWarning, StabilityAck, Truth>(
+      data, size, [](auto tag, const std::uint8_t* p, std::size_t n) { decode<typename decltype(tag)::type>(p, n); });
 }

@@ -8,6 +8,7 @@
 
 #include "nodes/transport/wire_check.hpp"
 #include "nodes/transport/ros_converters.hpp"
+#include "tests/fuzz/fuzz_message_dispatch.hpp"
 
 namespace {
 
@@ -27,29 +28,15 @@ void decode(const std::uint8_t* data, std::size_t size) {
     // The check passed, so roscpp must not run out of bytes.
     __builtin_trap();
   }
-  try {
-    tr::RosConverter::fromMessage(m);
-  } catch (const std::invalid_argument&) {
-    // A value the plain message cannot hold (an enum out of range, a bad time): refused.
-  }
+  holdwatch::fuzz::convert_or_refuse<tr::RosConverter>(m);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size < 1 || size > (1u << 20)) return 0;
-  const std::uint8_t* p = data + 1;
-  const std::size_t n = size - 1;
-  switch (data[0] % 9) {
-    case 0: decode<sensor_msgs::Imu>(p, n); break;
-    case 1: decode<sensor_msgs::FluidPressure>(p, n); break;
-    case 2: decode<diagnostic_msgs::DiagnosticArray>(p, n); break;
-    case 3: decode<rosgraph_msgs::Clock>(p, n); break;
-    case 4: decode<holdwatch_msgs::CargoState>(p, n); break;
-    case 5: decode<holdwatch_msgs::CargoForecast>(p, n); break;
-    case 6: decode<holdwatch_msgs::StabilityWarning>(p, n); break;
-    case 7: decode<holdwatch_msgs::StabilityAck>(p, n); break;
-    default: decode<holdwatch_msgs::Truth>(p, n); break;
-  }
-  return 0;
+  namespace hm = holdwatch_msgs;
+  return holdwatch::fuzz::decode_picked_type<sensor_msgs::Imu, sensor_msgs::FluidPressure,
+                                             diagnostic_msgs::DiagnosticArray, rosgraph_msgs::Clock, hm::CargoState,
+                                             hm::CargoForecast, hm::StabilityWarning, hm::StabilityAck, hm::Truth>(
+      data, size, [](auto tag, const std::uint8_t* p, std::size_t n) { decode<typename decltype(tag)::type>(p, n); });
 }

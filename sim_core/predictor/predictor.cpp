@@ -296,28 +296,31 @@ double Predictor::model_sensor_pressure(std::size_t hold, const SensorPlacement&
   return n > 0 ? sum / n : nearest;
 }
 
-double Predictor::model_sensor_suction(std::size_t hold, const SensorPlacement& s) const {
+Predictor::NearSensor Predictor::model_near_sensor(std::size_t hold, const SensorPlacement& s) const {
+  NearSensor out;
   const dem::CargoModel& m = *holds_[hold].model;
   const auto* liq = liquefaction::liquefaction_of(m);
-  if (!liq) return 0.0;
+  if (!liq) return out;
   const liquefaction::SoilWaterParams& sw = liq->def().soil_water;
   const dem::ParticleArrays& p = m.particles();
-  double sum = 0, best = kInf, nearest = 0;
-  int n = 0;
+  double suction_sum = 0, saturation_sum = 0, best = kInf, nearest = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (liq->liquefied()[i]) continue;
     const double d = std::hypot(p.y[i] - s.y, p.z[i] - s.z);
     const double suction = std::min(liquefaction::pore_water_pressure(sw, liq->saturation()[i]), 0.0);
     if (d <= s.radius) {
-      sum += suction;
-      ++n;
+      suction_sum += suction;
+      saturation_sum += liq->saturation()[i];
+      ++out.count;
     }
     if (d < best) {
       best = d;
       nearest = suction;
     }
   }
-  return n > 0 ? sum / n : nearest;
+  out.suction = out.count > 0 ? suction_sum / out.count : nearest;
+  out.saturation = out.count > 0 ? saturation_sum / out.count : 0.0;
+  return out;
 }
 
 GuardResult Predictor::on_pressure(int hold, int index, double stamp, double pressure, double now) {
@@ -349,7 +352,8 @@ void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double measure
   // the correction can move. (Counting liquefied particles as zero suction instead was tried:
   // on S1 with three sea seeds it lagged the truth and warned late in two of them.)
   const double target = std::min(measured, 0.0);
-  const double modelled = model_sensor_suction(hold, s);
+  const NearSensor near_sensor = model_near_sensor(hold, s);
+  const double modelled = near_sensor.suction;
   if (target >= 0 && modelled >= 0) return;
   // Cargo-wide moisture is only read from suction against suction. When one side is saturated
   // the difference is local: a liquefied particle's excess pressure near the sensor would
@@ -357,15 +361,7 @@ void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double measure
   const bool cargo_wide = target < 0 && modelled < 0;
   const dem::ParticleArrays& p = m.particles();
   // Mean saturation near the sensor and the curve's slope there.
-  double s_mean = 0;
-  int n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!liq->liquefied()[i] && std::hypot(p.y[i] - s.y, p.z[i] - s.z) <= s.radius) {
-      s_mean += liq->saturation()[i];
-      ++n;
-    }
-  }
-  s_mean = n > 0 ? s_mean / n : liq->summary().mean_saturation;
+  const double s_mean = near_sensor.count > 0 ? near_sensor.saturation : liq->summary().mean_saturation;
   const double ds_probe = 1e-3;
   const double s_lo = std::clamp(s_mean - ds_probe, sw.s_res + 1e-6, sw.s_sat - 2 * ds_probe);
   const double slope = (liquefaction::pore_water_pressure(sw, s_lo + 2 * ds_probe) -

@@ -250,9 +250,15 @@ class Predictor {
   void update_nowcast();
   Assessment assess_moment(double total_moment, double weighted_dy, double weighted_dz, double mass) const;
   double model_sensor_pressure(std::size_t hold, const SensorPlacement& s) const;
-  /// Mean matrix suction of the unliquefied particles near a sensor (nearest one when none is
-  /// in range), gauge [Pa] <= 0.
-  double model_sensor_suction(std::size_t hold, const SensorPlacement& s) const;
+  /// The unliquefied particles near a sensor, in one walk over the disks: their mean matrix
+  /// suction (the nearest one's when none is in range), gauge [Pa] <= 0, and their mean
+  /// saturation (count 0: none in range).
+  struct NearSensor {
+    double suction = 0;
+    double saturation = 0;
+    int count = 0;
+  };
+  NearSensor model_near_sensor(std::size_t hold, const SensorPlacement& s) const;
   void nudge(std::size_t hold, const SensorPlacement& s, double measured_gauge, double dt);
   void add_alert_rules();
 

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -49,60 +48,6 @@ void carry_history(const int* partner, ContactHistory* hist, int begin, int end,
     const int j = partner[k];
     while (old_k < old_end && old_partner[old_k] < j) ++old_k;
     hist[k] = (old_k < old_end && old_partner[old_k] == j) ? old_hist[old_k] : ContactHistory{};
-  }
-}
-
-// Also compiled for AVX2, chosen at load time where the CPU has it (one 4-double vector per
-// entry); no FMA contraction in ISO C++ mode, so both versions give the same bits.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define HOLDWATCH_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define HOLDWATCH_VECTOR_CLONES
-#endif
-
-// Particle stress sums from the entries' F x n (ContactStress), compression positive: minus
-// (force on the particle) x (branch vector). Disk i's branch vector is l_i n, disk j feels -F
-// at -l_j n: the same F x n, each scaled by its own lever, r minus half the overlap. Each disk
-// gathers the entries of its own list and those that name it (rev_*), so that nothing is
-// read-modify-written; an entry that is not touching counts zero (its stored values are an
-// earlier contact's, finite). Overwrites the sums.
-HOLDWATCH_VECTOR_CLONES void sum_contact_stress(
-    std::size_t n, const double* __restrict rad, const int* __restrict start,
-    const int* __restrict rev_start, const int* __restrict rev_k,
-    const ContactHistory* __restrict hist, const ContactStress* __restrict cstress,
-    double* __restrict s_yy, double* __restrict s_zz, double* __restrict s_yz) {
-  // A 4-double vector (GCC's vector extension: two SSE2 registers, or one AVX2 register).
-  typedef double Lanes __attribute__((vector_size(32)));
-  static_assert(sizeof(ContactStress) == sizeof(Lanes), "ContactStress is four doubles");
-  for (std::size_t i = 0; i < n; ++i) {
-    const double ri = rad[i];
-    // yy, zz, yz and a lane that only fills the vector; four sums, so that the additions do not
-    // wait for each other.
-    Lanes acc[4] = {};
-    const auto add = [&](Lanes& a, int k) {
-      Lanes v;
-      std::memcpy(&v, &cstress[k], sizeof v);
-      const double l = hist[k].touching ? ri - v[3] : 0.0;
-      a -= l * v;
-    };
-    int k = start[i];
-    const int end = start[i + 1];
-    for (; k + 1 < end; k += 2) {
-      add(acc[0], k);
-      add(acc[1], k + 1);
-    }
-    if (k < end) add(acc[0], k);
-    int q = rev_start[i];
-    const int rev_end = rev_start[i + 1];
-    for (; q + 1 < rev_end; q += 2) {
-      add(acc[2], rev_k[q]);
-      add(acc[3], rev_k[q + 1]);
-    }
-    if (q < rev_end) add(acc[2], rev_k[q]);
-    const Lanes sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    s_yy[i] = sum[0];
-    s_zz[i] = sum[1];
-    s_yz[i] = sum[2];
   }
 }
 
@@ -271,8 +216,6 @@ void CargoModel::build_cells() {
   pair_j_old_.assign(capacity, 0);
   pair_hist_.assign(capacity, {});
   pair_hist_old_.assign(capacity, {});
-  pair_stress_.clear();
-  pair_rev_k_.clear();
   pair_const_.clear();
   if (with_stress_) allocate_stress();
   // A disk can touch at most a few wall features (a corner: two segments and one vertex).
@@ -406,7 +349,6 @@ void CargoModel::rebuild_neighbours() {
   }
   pair_start_[n] = static_cast<int>(count);
   pair_count_ = count;
-  if (!pair_rev_k_.empty()) build_reverse_index();
   if (radii_vary_) refresh_pair_constants();
 
   const std::size_t wall_capacity = wall_k_.size();
@@ -546,9 +488,6 @@ void CargoModel::stage_pair_contacts() {
   const int* __restrict start = pair_start_.data();
   const int* __restrict pj = pair_j_.data();
   ContactHistory* __restrict hist = pair_hist_.data();
-  // Stress steps store each entry's F x n; sum_pair_stress() reduces them per disk afterwards,
-  // so that this loop does no scattered read-modify-write beyond the forces.
-  ContactStress* __restrict cstress = kStress ? pair_stress_.data() : nullptr;
 
   // Pair constants of two disks with the radius and mass of disk 0 (every pair of a monodisperse
   // bed), computed once here with exactly the operations of the general case below, so that a
@@ -573,9 +512,20 @@ void CargoModel::stage_pair_contacts() {
 
   int active = 0;
   double max_overlap = 0;
+  double* __restrict s_yy = kStress ? p_.stress_yy.data() : nullptr;
+  double* __restrict s_zz = kStress ? p_.stress_zz.data() : nullptr;
+  double* __restrict s_yz = kStress ? p_.stress_yz.data() : nullptr;
+  // Stress steps: disk i's sums stay in registers over its list, disk j's are added in place
+  // like its force (a separate store-and-gather pass over the entries cost more).
+  if constexpr (kStress) {
+    std::fill(s_yy, s_yy + n, 0.0);
+    std::fill(s_zz, s_zz + n, 0.0);
+    std::fill(s_yz, s_yz + n, 0.0);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const double yi = py[i], zi = pz[i], ri = rad[i];
     const double vyi = vy[i], vzi = vz[i], wi = sp[i], mi = mass[i];
+    double syyi = 0, szzi = 0, syzi = 0;
     const double mui = mu[i];
     const double muri = kRolling ? mur[i] : 0.0;
     const bool i_like0 = ri == r0 && mi == m0;
@@ -679,8 +629,15 @@ void CargoModel::stage_pair_contacts() {
         tq[j] -= mr;
       }
       if constexpr (kStress) {
-        // F x n (symmetric part), formed once for both disks (sum_pair_stress()).
-        cstress[k] = {Fy * ny, Fz * nz, 0.5 * (Fy * nz + Fz * ny), 0.5 * overlap};
+        // Compression positive: minus (force on the particle) x (branch vector). Disk j feels
+        // -F at -l_j n: the same F x n (symmetric part), formed once, scaled by its own lever.
+        const double pyy = Fy * ny, pzz = Fz * nz, pyz = 0.5 * (Fy * nz + Fz * ny);
+        syyi -= li * pyy;
+        szzi -= li * pzz;
+        syzi -= li * pyz;
+        s_yy[j] -= lj * pyy;
+        s_zz[j] -= lj * pzz;
+        s_yz[j] -= lj * pyz;
       }
       ++active;
       if (overlap > max_overlap * two_rmin * kBelowOne) {
@@ -691,28 +648,14 @@ void CargoModel::stage_pair_contacts() {
     fy[i] += fyi;
     fz[i] += fzi;
     tq[i] += ti;
+    if constexpr (kStress) {
+      s_yy[i] += syyi;
+      s_zz[i] += szzi;
+      s_yz[i] += syzi;
+    }
   }
   active_contacts_ = active;
   max_overlap_ = max_overlap;
-  if constexpr (kStress) sum_pair_stress();
-}
-
-void CargoModel::sum_pair_stress() {
-  sum_contact_stress(p_.size(), p_.radius.data(), pair_start_.data(), pair_rev_start_.data(),
-                     pair_rev_k_.data(), pair_hist_.data(), pair_stress_.data(),
-                     p_.stress_yy.data(), p_.stress_zz.data(), p_.stress_yz.data());
-}
-
-void CargoModel::build_reverse_index() {
-  // Entries by their partner j (a counting sort of the list), for sum_pair_stress()'s gather.
-  const std::size_t n = p_.size();
-  int* rev_start = pair_rev_start_.data();
-  int* cursor = rev_cursor_.data();
-  std::fill(rev_start, rev_start + n + 1, 0);
-  for (std::size_t k = 0; k < pair_count_; ++k) ++rev_start[pair_j_[k] + 1];
-  for (std::size_t i = 0; i < n; ++i) rev_start[i + 1] += rev_start[i];
-  std::copy(rev_start, rev_start + n, cursor);
-  for (std::size_t k = 0; k < pair_count_; ++k) pair_rev_k_[cursor[pair_j_[k]]++] = static_cast<int>(k);
 }
 
 void CargoModel::refresh_pair_constants() {
@@ -742,11 +685,6 @@ void CargoModel::refresh_pair_constants() {
 
 void CargoModel::allocate_stress() {
   for (auto* v : {&p_.stress_yy, &p_.stress_zz, &p_.stress_yz}) v->assign(p_.size(), 0.0);
-  pair_stress_.assign(pair_j_.size(), ContactStress{});
-  pair_rev_start_.assign(p_.size() + 1, 0);
-  pair_rev_k_.assign(pair_j_.size(), 0);
-  rev_cursor_.assign(p_.size(), 0);
-  build_reverse_index();
 }
 
 template <bool kRolling, bool kStress>

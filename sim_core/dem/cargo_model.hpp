@@ -43,9 +43,8 @@ struct ParticleArrays {
   /// filled only when particle stress is requested (liquefaction). Components yy, zz and the
   /// symmetric shear part (yz + zy)/2 (the antisymmetric part is the moment imbalance, which
   /// the particle stress does not use, physics.md 2.1).
-  /// With a process attached, only the steps at whose end the process runs fill them. The
-  /// contact stage stores each pair's F ⊗ n (ContactStress) and each disk then gathers its
-  /// own entries and those naming it, so the contact loop does no scattered stress updates.
+  /// With a process attached, only the steps at whose end the process runs fill them (the
+  /// contact stage sums them alongside the forces).
   std::vector<double> stress_yy, stress_zz, stress_yz;
 
   std::size_t size() const { return y.size(); }
@@ -57,14 +56,6 @@ struct ContactHistory {
   double shear_force = 0;     ///< linear shear force along the contact tangent [N]
   double rolling_moment = 0;  ///< rolling-resistance moment [N m]
   std::uint8_t touching = 0;  ///< 1 while the contact is active
-};
-
-/// A pair contact's share of the particle stress on the steps that sum it: the symmetric part
-/// of F ⊗ n (yy, zz, (yz + zy)/2) [N] and half the overlap [m]; zero for a list entry that is
-/// not touching. Disk i's lever is r_i minus half the overlap, disk j's r_j minus it.
-struct ContactStress {
-  double yy = 0, zz = 0, yz = 0;
-  double half_overlap = 0;
 };
 
 /// Constants of a pair contact that depend on the two radii and masses only, kept per list
@@ -227,10 +218,8 @@ class CargoModel {
   void stage_pair_contacts();
   template <bool kRolling, bool kStress>
   void stage_wall_contacts();
-  void sum_pair_stress();
   void allocate_stress();
   void refresh_pair_constants();
-  void build_reverse_index();
   void stage_kick();
   void settle();
 
@@ -266,10 +255,6 @@ class CargoModel {
   std::vector<ContactHistory> pair_hist_;
   std::vector<int> pair_start_old_, pair_j_old_;
   std::vector<ContactHistory> pair_hist_old_;
-  /// Per list entry, on the steps that sum particle stress (empty without particle stress).
-  std::vector<ContactStress> pair_stress_;
-  /// For disk i, the entries of lower disks' lists that name it (CSR), with particle stress.
-  std::vector<int> pair_rev_start_, pair_rev_k_, rev_cursor_;
   /// Per list entry once radii vary (radii_vary_), refreshed when radii change or lists rebuild.
   std::vector<PairConstants> pair_const_;
   std::size_t pair_count_ = 0;

@@ -224,6 +224,7 @@ CargoLiquefaction::CargoLiquefaction(const CargoLiquefactionDef& def, const dem:
   liquefied_.assign(n, 0);
   liquefied_at_.assign(n, -1.0);
   attention_.assign(n, 0.0);
+  marked_.assign(n, 0);
   saturation_next_.assign(n, 0.0);
   void_ratio_next_.assign(n, 0.0);
   excess_next_.assign(n, 0.0);
@@ -375,9 +376,15 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
 
   // Pass 3, scalar, for the marked particles: update() itself for every other branch
   // (hardening below the peak, reversals, unloading), then 6. the liquefied flag and 7.
-  // friction.
+  // friction. Their indices are collected first without a branch (a test per particle in
+  // the loop mispredicted on the scattered ~10 % marked).
+  std::size_t marked = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (attention_[i] == 0.0) continue;
+    marked_[marked] = static_cast<std::int32_t>(i);
+    marked += static_cast<std::size_t>(attention_[i] != 0.0);
+  }
+  for (std::size_t q = 0; q < marked; ++q) {
+    const std::size_t i = static_cast<std::size_t>(marked_[q]);
     const double eta_yield = yield_ratio_[i];
     const double mob = sin_phi_mob_[i];
     const bool on_peak = eta_yield >= peak_test;

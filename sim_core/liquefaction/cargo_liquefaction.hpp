@@ -188,6 +188,7 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   // Scratch of one update: the particles pass 3 must see; a loading direction that no particle
   // has (exponents other than 0.5: no steady-flow shortcut).
   std::vector<double> attention_;  ///< 1 or 0 (a double: one vector type in pass 2)
+  std::vector<std::int32_t> marked_;  ///< indices of the particles with attention, in order
   std::vector<double> saturation_next_, void_ratio_next_, excess_next_;
   std::vector<std::int32_t> no_direction_;
 };

@@ -525,7 +525,6 @@ void CargoModel::stage_pair_contacts() {
   for (std::size_t i = 0; i < n; ++i) {
     const double yi = py[i], zi = pz[i], ri = rad[i];
     const double vyi = vy[i], vzi = vz[i], wi = sp[i], mi = mass[i];
-    double syyi = 0, szzi = 0, syzi = 0;
     const double mui = mu[i];
     const double muri = kRolling ? mur[i] : 0.0;
     const bool i_like0 = ri == r0 && mi == m0;
@@ -632,9 +631,9 @@ void CargoModel::stage_pair_contacts() {
         // Compression positive: minus (force on the particle) x (branch vector). Disk j feels
         // -F at -l_j n: the same F x n (symmetric part), formed once, scaled by its own lever.
         const double pyy = Fy * ny, pzz = Fz * nz, pyz = 0.5 * (Fy * nz + Fz * ny);
-        syyi -= li * pyy;
-        szzi -= li * pzz;
-        syzi -= li * pyz;
+        s_yy[i] -= li * pyy;
+        s_zz[i] -= li * pzz;
+        s_yz[i] -= li * pyz;
         s_yy[j] -= lj * pyy;
         s_zz[j] -= lj * pzz;
         s_yz[j] -= lj * pyz;
@@ -648,11 +647,6 @@ void CargoModel::stage_pair_contacts() {
     fy[i] += fyi;
     fz[i] += fzi;
     tq[i] += ti;
-    if constexpr (kStress) {
-      s_yy[i] += syyi;
-      s_zz[i] += szzi;
-      s_yz[i] += syzi;
-    }
   }
   active_contacts_ = active;
   max_overlap_ = max_overlap;

@@ -29,10 +29,47 @@ void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
 }
 
-// Pass 1 of update() (design note, items 1-3), a function of its own so that the compiler
-// takes the arrays as unaliased (restrict on parameters) and vectorises the loop. Without
-// cohesion η_y = η p/(p + 0) is η itself, without the division.
-// Both passes are also compiled for AVX2 (4 doubles a vector), chosen at load time where the CPU
+// Items 1-3 for particle i (pass 1): filtered stress, p', η, η_y and |Δs|; stores the filter
+// and deviator state and returns the rest. Without cohesion η_y = η p/(p + 0) is η itself,
+// without the division. η = t (1/p'): the reciprocal also serves pass 2's 1/sqrt(p'/P_A).
+struct FilteredStress {
+  double p_eff, inv_p, eta, eta_y, path;
+};
+
+template <bool kCohesion>
+inline FilteredStress filter_stress(std::size_t i, double weight, double area_factor, double min_p,
+                                    double shift, const double* __restrict radius,
+                                    const double* __restrict s_yy, const double* __restrict s_zz,
+                                    const double* __restrict s_yz, const double* __restrict e,
+                                    const double* __restrict u_e, double* __restrict f_yy,
+                                    double* __restrict f_zz, double* __restrict f_yz,
+                                    double* __restrict dev_a, double* __restrict dev_b) {
+  // 1-2. Particle stress from the contact sums, low-pass filtered.
+  const double r = radius[i];
+  const double inv_v = 1.0 / (area_factor * r * r * (1.0 + e[i]));
+  const double syy = f_yy[i] += weight * (s_yy[i] * inv_v - f_yy[i]);
+  const double szz = f_zz[i] += weight * (s_zz[i] * inv_v - f_zz[i]);
+  const double syz = f_yz[i] += weight * (s_yz[i] * inv_v - f_yz[i]);
+  // 3. Effective stress and stress ratio (the division is not conditional: no branch).
+  const double a = 0.5 * (syy - szz);
+  const double t = std::sqrt(a * a + syz * syz);
+  const double p_eff = 0.5 * (syy + szz) - u_e[i];
+  const double inv_p = 1.0 / (p_eff > 0 ? p_eff : 1.0);
+  const double eta = p_eff > 0 ? t * inv_p : 0.0;
+  const double da = a - dev_a[i], db = syz - dev_b[i];
+  dev_a[i] = a;
+  dev_b[i] = syz;
+  double eta_y = eta;
+  if constexpr (kCohesion) {
+    const double pf = std::max(p_eff, min_p);
+    eta_y = eta * pf / (pf + shift);
+  }
+  return {p_eff, inv_p, eta, eta_y, std::sqrt(da * da + db * db)};
+}
+
+// Pass 1 alone, for the first update (no flow yet). A function of its own so that the compiler
+// takes the arrays as unaliased (restrict on parameters) and vectorises the loop.
+// The passes are also compiled for AVX2 (4 doubles a vector), chosen at load time where the CPU
 // has it; no FMA contraction (ISO C++ mode), so both versions give the same bits.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define HOLDWATCH_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
@@ -51,53 +88,44 @@ HOLDWATCH_VECTOR_CLONES void filter_stress_pass(std::size_t n, double weight, do
                         double* __restrict p_out, double* __restrict eta_out,
                         double* __restrict eta_y_out, double* __restrict path_out) {
   for (std::size_t i = 0; i < n; ++i) {
-    // 1-2. Particle stress from the contact sums, low-pass filtered.
-    const double r = radius[i];
-    const double inv_v = 1.0 / (area_factor * r * r * (1.0 + e[i]));
-    const double syy = f_yy[i] += weight * (s_yy[i] * inv_v - f_yy[i]);
-    const double szz = f_zz[i] += weight * (s_zz[i] * inv_v - f_zz[i]);
-    const double syz = f_yz[i] += weight * (s_yz[i] * inv_v - f_yz[i]);
-    // 3. Effective stress and stress ratio (the division is not conditional: no branch).
-    const double a = 0.5 * (syy - szz);
-    const double t = std::sqrt(a * a + syz * syz);
-    const double p_eff = 0.5 * (syy + szz) - u_e[i];
-    const double eta = p_eff > 0 ? t / (p_eff > 0 ? p_eff : 1.0) : 0.0;
-    const double da = a - dev_a[i], db = syz - dev_b[i];
-    dev_a[i] = a;
-    dev_b[i] = syz;
-    p_out[i] = p_eff;
-    eta_out[i] = eta;
-    if constexpr (kCohesion) {
-      const double pf = std::max(p_eff, min_p);
-      eta_y_out[i] = eta * pf / (pf + shift);
-    } else {
-      eta_y_out[i] = eta;
-    }
-    path_out[i] = std::sqrt(da * da + db * db);
+    const FilteredStress f = filter_stress<kCohesion>(i, weight, area_factor, min_p, shift, radius,
+                                                      s_yy, s_zz, s_yz, e, u_e, f_yy, f_zz, f_yz,
+                                                      dev_a, dev_b);
+    p_out[i] = f.p_eff;
+    eta_out[i] = f.eta;
+    eta_y_out[i] = f.eta_y;
+    path_out[i] = f.path;
   }
 }
 
-// Constants of steady_flow_pass().
+// Constants of update_pass().
 struct SteadyFlowConstants {
   double peak_test, sin_peak, tolerance, dilatancy;
   double min_p, p_a, shear_scale, bulk_scale;  // G = shear_scale sqrt(p/P_A), K_B likewise
   double s_sat, saturation_step;
 };
 
-// Pass 2 of update() for every particle, branch-free so that it vectorises: update()'s branch
-// for a particle in steady flow on the peak envelope (the surface already at the peak, still
-// loading, design note item 5), written on the arrays, with apply_dilation()'s two cases as
-// selects; every other particle keeps its state here. G and K_B share (p'/P_A)^0.5 (both
-// exponents 0.5; the caller checks). attention[i] = 1 for a particle that the scalar pass
-// must see: one that moves (update() would change it) and takes another branch of update(),
-// reaches S_sat for the first time, or whose friction is due for rewriting.
+// Passes 1 and 2 of update() in one loop over every particle, branch-free so that it
+// vectorises. Pass 1 as filter_stress_pass(). Pass 2: update()'s branch for a particle in
+// steady flow on the peak envelope (the surface already at the peak, still loading, design
+// note item 5), written on the arrays, with apply_dilation()'s two cases as selects; every
+// other particle keeps its state here. G and K_B share (p'/P_A)^0.5 (both exponents 0.5; the
+// caller checks), and 1/(p'/P_A)^0.5 is (p'/P_A)^0.5 P_A/p' (pass 1's reciprocal; P_A/min_p
+// below the floor). attention[i] = 1 for a particle that the scalar pass must see: one that
+// moves (update() would change it) and takes another branch of update(), reaches S_sat for the
+// first time, or whose friction is due for rewriting.
 // The saturation, void ratio and excess pore pressure are read from *_in and written to
 // *_out (other arrays: a select that may keep the old value would otherwise become a
 // conditional store, which does not vectorise).
-HOLDWATCH_VECTOR_CLONES __attribute__((noinline)) void steady_flow_pass(
-    std::size_t n, SteadyFlowConstants c, const double* __restrict eta_y,
+template <bool kCohesion>
+HOLDWATCH_VECTOR_CLONES __attribute__((noinline)) void update_pass(
+    std::size_t n, double weight, double area_factor, double shift, SteadyFlowConstants c,
+    const double* __restrict radius, const double* __restrict s_yy,
+    const double* __restrict s_zz, const double* __restrict s_yz, double* __restrict f_yy,
+    double* __restrict f_zz, double* __restrict f_yz, double* __restrict dev_a,
+    double* __restrict dev_b, double* __restrict p_out, double* __restrict eta_out,
+    double* __restrict eta_y_out, double* __restrict path_out,
     const double* __restrict mob, const std::int32_t* __restrict direction,
-    const double* __restrict p_eff, const double* __restrict path,
     const double* __restrict liquefied_at, const double* __restrict friction_saturation,
     double* __restrict plastic_shear, double* __restrict plastic_volumetric,
     double* __restrict dilative, double* __restrict loading_dilation,
@@ -106,7 +134,8 @@ HOLDWATCH_VECTOR_CLONES __attribute__((noinline)) void steady_flow_pass(
     double* __restrict u_out, double* __restrict attention) {
   constexpr double kCavitationExcessPressure = -kAtmosphericPressure;
   const double peak_test = c.peak_test, sin_peak = c.sin_peak, tolerance = c.tolerance;
-  const double dilatancy = c.dilatancy, min_p = c.min_p, inv_p_a = 1.0 / c.p_a;
+  const double dilatancy = c.dilatancy, min_p = c.min_p, inv_p_a = 1.0 / c.p_a, p_a = c.p_a;
+  const double p_a_over_min_p = c.p_a / c.min_p;
   const double bulk_scale = c.bulk_scale;
   const double inv_shear_scale = 1.0 / c.shear_scale, inv_bulk_scale = 1.0 / c.bulk_scale;
   const double s_sat = c.s_sat, saturation_step = c.saturation_step;
@@ -114,16 +143,24 @@ HOLDWATCH_VECTOR_CLONES __attribute__((noinline)) void steady_flow_pass(
   // computed and selected: one vector type and no control flow in the loop.
   const auto flag = [](bool b) { return b ? 1.0 : 0.0; };
   for (std::size_t i = 0; i < n; ++i) {
-    const double ey = eta_y[i], m = mob[i], dir = direction[i], pe = p_eff[i];
+    const FilteredStress f = filter_stress<kCohesion>(i, weight, area_factor, min_p, shift, radius,
+                                                      s_yy, s_zz, s_yz, e_in, u_in, f_yy, f_zz,
+                                                      f_yz, dev_a, dev_b);
+    p_out[i] = f.p_eff;
+    eta_out[i] = f.eta;
+    eta_y_out[i] = f.eta_y;
+    path_out[i] = f.path;
+    const double ey = f.eta_y, m = mob[i], dir = direction[i], pe = f.p_eff;
     const double sat = sat_in[i], e = e_in[i], u = u_in[i];
     const double liquefied_before = flag(liquefied_at[i] >= 0.0);
     const double on_peak = flag(ey >= peak_test);
     const double moves = std::max(std::max(flag(ey > m), on_peak), flag(ey < m - tolerance));
     const double steady = on_peak * flag(m >= sin_peak) * flag(dir == 1.0);
-    // G = shear_scale root and K_B = bulk_scale root: one division by root serves both.
-    const double root = std::sqrt(std::max(pe, min_p) * inv_p_a);
-    const double inv_root = 1.0 / root;
-    const double strain = path[i] * inv_root * inv_shear_scale;
+    // G = shear_scale root and K_B = bulk_scale root: one reciprocal of root serves both.
+    const bool floored = pe >= min_p;
+    const double root = std::sqrt((floored ? pe : min_p) * inv_p_a);
+    const double inv_root = root * (floored ? p_a * f.inv_p : p_a_over_min_p);
+    const double strain = f.path * inv_root * inv_shear_scale;
     const double flow = steady != 0.0 ? strain : 0.0;
     const double dilation = dilatancy * flow;
     plastic_shear[i] += flow;
@@ -332,15 +369,15 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
     friction_stale_ = false;
   }
 
-  // Pass 1 over every particle, branch-free so that it vectorises: filtered stress, p', η, the
-  // yield ratio η_y and the length of the deviator change.
-  (cohesion_shift_ != 0 ? filter_stress_pass<true> : filter_stress_pass<false>)(
-      n, weight, area_factor, up.min_mean_stress, cohesion_shift_, p.radius.data(),
-      p.stress_yy.data(), p.stress_zz.data(), p.stress_yz.data(), void_ratio_.data(),
-      excess_pore_pressure_.data(), sigma_yy_.data(), sigma_zz_.data(), sigma_yz_.data(),
-      dev_a_.data(), dev_b_.data(), mean_effective_.data(), stress_ratio_.data(),
-      yield_ratio_.data(), deviator_change_.data());
   if (!started_) {
+    // Pass 1 over every particle, branch-free so that it vectorises: filtered stress, p', η,
+    // the yield ratio η_y and the length of the deviator change.
+    (cohesion_shift_ != 0 ? filter_stress_pass<true> : filter_stress_pass<false>)(
+        n, weight, area_factor, up.min_mean_stress, cohesion_shift_, p.radius.data(),
+        p.stress_yy.data(), p.stress_zz.data(), p.stress_yz.data(), void_ratio_.data(),
+        excess_pore_pressure_.data(), sigma_yy_.data(), sigma_zz_.data(), sigma_yz_.data(),
+        dev_a_.data(), dev_b_.data(), mean_effective_.data(), stress_ratio_.data(),
+        yield_ratio_.data(), deviator_change_.data());
     // The settled fill is consolidated to its own stress ratio: the initial yield surface.
     for (std::size_t i = 0; i < n; ++i) sin_phi_mob_[i] = std::min(yield_ratio_[i], sin_peak_);
     started_ = true;
@@ -348,8 +385,9 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
     return;
   }
 
-  // Pass 2, vectorised: steady flow on the peak envelope (most flowing particles at most
-  // updates) on the arrays; marks the particles that need pass 3.
+  // Passes 1 and 2 in one vectorised loop: pass 1 as above, then steady flow on the peak
+  // envelope (most flowing particles at most updates) on the arrays; marks the particles that
+  // need pass 3.
   const bool shared_root = up.ne == 0.5 && up.me == 0.5;
   const SteadyFlowConstants sc{peak_test,
                                sin_peak_,
@@ -363,13 +401,16 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
                                kFrictionSaturationStep};
   // Other exponents: no particle is taken as steady here (direction 2 never matches), pass 3
   // runs update() for all that move.
-  steady_flow_pass(n, sc, yield_ratio_.data(), sin_phi_mob_.data(),
-                   shared_root ? loading_direction_.data() : no_direction_.data(),
-                   mean_effective_.data(), deviator_change_.data(), liquefied_at_.data(),
-                   friction_saturation_.data(), plastic_shear_.data(), plastic_volumetric_.data(),
-                   dilative_.data(), loading_dilation_.data(), saturation_.data(),
-                   void_ratio_.data(), excess_pore_pressure_.data(), saturation_next_.data(),
-                   void_ratio_next_.data(), excess_next_.data(), attention_.data());
+  (cohesion_shift_ != 0 ? update_pass<true> : update_pass<false>)(
+      n, weight, area_factor, cohesion_shift_, sc, p.radius.data(), p.stress_yy.data(),
+      p.stress_zz.data(), p.stress_yz.data(), sigma_yy_.data(), sigma_zz_.data(),
+      sigma_yz_.data(), dev_a_.data(), dev_b_.data(), mean_effective_.data(),
+      stress_ratio_.data(), yield_ratio_.data(), deviator_change_.data(), sin_phi_mob_.data(),
+      shared_root ? loading_direction_.data() : no_direction_.data(), liquefied_at_.data(),
+      friction_saturation_.data(), plastic_shear_.data(), plastic_volumetric_.data(),
+      dilative_.data(), loading_dilation_.data(), saturation_.data(), void_ratio_.data(),
+      excess_pore_pressure_.data(), saturation_next_.data(), void_ratio_next_.data(),
+      excess_next_.data(), attention_.data());
   saturation_.swap(saturation_next_);
   void_ratio_.swap(void_ratio_next_);
   excess_pore_pressure_.swap(excess_next_);

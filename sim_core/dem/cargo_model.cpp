@@ -217,6 +217,7 @@ void CargoModel::build_cells() {
   pair_hist_.assign(capacity, {});
   pair_hist_old_.assign(capacity, {});
   pair_const_.clear();
+  pair_mass_.clear();
   if (with_stress_) allocate_stress();
   // A disk can touch at most a few wall features (a corner: two segments and one vertex).
   const std::size_t wall_capacity = n * 4;
@@ -349,6 +350,7 @@ void CargoModel::rebuild_neighbours() {
   }
   pair_start_[n] = static_cast<int>(count);
   pair_count_ = count;
+  pair_mass_valid_ = false;  // new entries
   if (radii_vary_) refresh_pair_constants();
 
   const std::size_t wall_capacity = wall_k_.size();
@@ -655,6 +657,8 @@ void CargoModel::stage_pair_contacts() {
 void CargoModel::refresh_pair_constants() {
   // The general case of stage_pair_contacts() with one division by r_i + r_j and
   // sqrt(mc ks) = sqrt(mc kn) sqrt(1/kappa) (the same formulas, rounded in another order).
+  // The reduced mass m_i m_j / (m_i + m_j) changes only with the lists (a process changes
+  // radii, not masses): kept per entry, computed at the first refresh after a rebuild.
   const ContactDef& cd = scene_.contact;
   const double E_t = 2.0 * scene_.thickness * cd.effective_modulus;
   const double beta_n2 = 2.0 * cd.damping_normal;
@@ -664,14 +668,24 @@ void CargoModel::refresh_pair_constants() {
   const double* __restrict mass = p_.mass.data();
   const int* __restrict pj = pair_j_.data();
   PairConstants* __restrict pc = pair_const_.data();
+  double* __restrict pm = pair_mass_.data();
+  if (!pair_mass_valid_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double mi = mass[i];
+      for (int k = pair_start_[i], end = pair_start_[i + 1]; k < end; ++k) {
+        const double mj = mass[pj[k]];
+        pm[k] = mi * mj / (mi + mj);
+      }
+    }
+    pair_mass_valid_ = true;
+  }
   for (std::size_t i = 0; i < n; ++i) {
-    const double ri = rad[i], mi = mass[i];
+    const double ri = rad[i];
     for (int k = pair_start_[i], end = pair_start_[i + 1]; k < end; ++k) {
-      const int j = pj[k];
-      const double rj = rad[j], mj = mass[j];
+      const double rj = rad[pj[k]];
       const double inv_rsum = 1.0 / (ri + rj);
       const double kn = E_t * (std::min(ri, rj) * inv_rsum);
-      const double root = std::sqrt(mi * mj / (mi + mj) * kn);
+      const double root = std::sqrt(pm[k] * kn);
       pc[k] = {kn, beta_n2 * root, beta_s2_root * root, ri * rj * inv_rsum};
     }
   }
@@ -847,7 +861,11 @@ void CargoModel::attach_process(std::unique_ptr<ParticleProcess> process, int in
     allocate_stress();
   }
   // The process may change radii (radii_adjusted()) from inside a step.
-  if (pair_const_.size() != pair_j_.size()) pair_const_.assign(pair_j_.size(), PairConstants{});
+  if (pair_const_.size() != pair_j_.size()) {
+    pair_const_.assign(pair_j_.size(), PairConstants{});
+    pair_mass_.assign(pair_j_.size(), 0.0);
+    pair_mass_valid_ = false;
+  }
   process_ = ProcessHandle(std::move(process));
   process_interval_ = interval_steps;
   steps_since_process_ = 0;
@@ -979,7 +997,11 @@ void CargoModel::radii_adjusted() {
   radii_grown_ = true;
   radii_vary_ = true;
   // Allocated here only outside a step: a process that changes radii was attached before.
-  if (pair_const_.size() != pair_j_.size()) pair_const_.assign(pair_j_.size(), PairConstants{});
+  if (pair_const_.size() != pair_j_.size()) {
+    pair_const_.assign(pair_j_.size(), PairConstants{});
+    pair_mass_.assign(pair_j_.size(), 0.0);
+    pair_mass_valid_ = false;
+  }
   refresh_pair_constants();
 }
 

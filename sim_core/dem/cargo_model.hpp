@@ -192,6 +192,7 @@ class CargoModel {
   /// Direct access for tests and state transfer; the next step rebuilds the neighbour lists.
   ParticleArrays& mutable_particles() {
     force_rebuild_ = true;
+    pair_mass_valid_ = false;
     return p_;
   }
   /// Access for a ParticleProcess that changes per-particle properties which do not affect the
@@ -257,6 +258,8 @@ class CargoModel {
   std::vector<ContactHistory> pair_hist_old_;
   /// Per list entry once radii vary (radii_vary_), refreshed when radii change or lists rebuild.
   std::vector<PairConstants> pair_const_;
+  std::vector<double> pair_mass_;  ///< reduced mass per entry, with pair_const_ [kg]
+  bool pair_mass_valid_ = false;   ///< pair_mass_ matches the lists and masses
   std::size_t pair_count_ = 0;
   std::vector<int> wall_start_, wall_k_;
   std::vector<ContactHistory> wall_hist_;

@@ -209,6 +209,40 @@ HOLDWATCH_VECTOR_CLONES bool radius_window_left(std::size_t n, const double* __r
   return out != 0;
 }
 
+// r_target = min(r0 sqrt((1 + e)/(1 + e0)), cap) moves more than tol r0 from the radius r it
+// was written at exactly when e leaves ((r -/+ tol r0)^2 (1 + e0)/r0^2 - 1); the cap closes the
+// upper side once r + tol r0 >= cap. Selects, no branch (the radius pass vectorises).
+inline void radius_window(double r, double r0, double e0, double tol, double cap, double& low,
+                          double& high) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double band = tol * r0;
+  const double q = (1.0 + e0) / (r0 * r0);
+  const double below = r - band;
+  const double above = r + band;
+  low = below > 0.0 ? below * below * q - 1.0 : -kInf;
+  high = above < cap ? above * above * q - 1.0 : kInf;
+}
+
+// Item 7's radius write for every particle: r = min(r0 sqrt((1 + e)/(1 + e0)), cap) (as
+// radius_scale()), the disk's inverse inertia 2/(m r^2) and the new radius window.
+HOLDWATCH_VECTOR_CLONES void write_radii_pass(std::size_t n, double tol, double cap,
+                                              const double* __restrict e,
+                                              const double* __restrict e0,
+                                              const double* __restrict r0,
+                                              const double* __restrict mass,
+                                              double* __restrict radius,
+                                              double* __restrict inv_inertia,
+                                              double* __restrict applied,
+                                              double* __restrict low, double* __restrict high) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = std::min(r0[i] * std::sqrt((1.0 + e[i]) / (1.0 + e0[i])), cap);
+    radius[i] = r;
+    inv_inertia[i] = 2.0 / (mass[i] * r * r);
+    applied[i] = r;
+    radius_window(r, r0[i], e0[i], tol, cap, low[i], high[i]);
+  }
+}
+
 }  // namespace
 
 void validate(const CargoLiquefactionDef& d) {
@@ -466,29 +500,16 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
 }
 
 void CargoLiquefaction::set_radius_window(std::size_t i) {
-  // r_target = min(r0 sqrt((1 + e)/(1 + e0)), cap) moves more than radius_tolerance r0 from
-  // the radius r it was written at exactly when e leaves
-  // ((r -/+ tol r0)^2 (1 + e0)/r0^2 - 1); the cap closes the upper side once r + tol r0 >= cap.
-  const double r = radius_applied_[i], r0 = radius0_[i];
-  const double band = def_.radius_tolerance * r0;
-  const double q = (1.0 + void_ratio0_[i]) / (r0 * r0);
-  const double below = r - band;
-  void_ratio_low_[i] = below > 0.0 ? below * below * q - 1.0 : -std::numeric_limits<double>::infinity();
-  void_ratio_high_[i] = r + band < radius_cap_ ? (r + band) * (r + band) * q - 1.0
-                                               : std::numeric_limits<double>::infinity();
+  radius_window(radius_applied_[i], radius0_[i], void_ratio0_[i], def_.radius_tolerance,
+                radius_cap_, void_ratio_low_[i], void_ratio_high_[i]);
 }
 
 void CargoLiquefaction::apply_radii(dem::CargoModel& model) {
   dem::ParticleArrays& p = model.process_particles();
-  const std::size_t n = saturation_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r =
-        std::min(radius0_[i] * radius_scale(void_ratio_[i], void_ratio0_[i]), radius_cap_);
-    p.radius[i] = r;
-    p.inv_inertia[i] = 2.0 / (p.mass[i] * r * r);
-    radius_applied_[i] = r;
-    set_radius_window(i);
-  }
+  write_radii_pass(saturation_.size(), def_.radius_tolerance, radius_cap_, void_ratio_.data(),
+                   void_ratio0_.data(), radius0_.data(), p.mass.data(), p.radius.data(),
+                   p.inv_inertia.data(), radius_applied_.data(), void_ratio_low_.data(),
+                   void_ratio_high_.data());
   model.radii_adjusted();
   ++radius_updates_;
 }

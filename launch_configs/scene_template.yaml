@@ -218,6 +218,8 @@ waves:
 #     heel_limit_deg: 12            # alarm: static heel from the cargo shift [deg]
 #     residual_area_min_m_rad: 0.075  # alarm: residual area [m rad]
 #     min_on_time_s: 5              # a condition must hold this long to raise [s]
+#     forecast_min_on_time_s: 0     # the same for the forecast rules (9102, 9104): their value
+#                                   # changes only when a forecast arrives, a hold time only delays
 #     min_off_time_s: 30            # and be clear this long to clear [s]
 #     escalation_time_s: 300        # unacknowledged warning -> alarm [s]
 #   use_accelerometer: true   # drive the model with the IMU's specific force (sway, heave)

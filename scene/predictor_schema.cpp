@@ -137,6 +137,7 @@ void read_predictor(YamlReader& root, Scene& scene) {
   def.alerts.heel_limit = th.number("heel_limit_deg", 12.0, Range::open_closed(0.0, 90.0)) * kDeg;
   def.alerts.residual_area_min = th.number("residual_area_min_m_rad", 0.075, Range::positive());
   def.alerts.min_on_time = th.number("min_on_time_s", 5.0, Range::non_negative());
+  def.alerts.forecast_min_on_time = th.number("forecast_min_on_time_s", 0.0, Range::non_negative());
   def.alerts.min_off_time = th.number("min_off_time_s", 30.0, Range::non_negative());
   def.alerts.escalation_time = th.number("escalation_time_s", 300.0, Range::non_negative());
   th.finish();

@@ -78,8 +78,8 @@ void Predictor::add_alert_rules() {
   const AlertThresholds& a = def_.alerts;
   const auto rule = [&](const std::string& id, int code, int instance, const std::string& title,
                         const std::string& quantity, const std::string& unit, AlertPriority priority,
-                        bool higher, double threshold, double clear, double imminent_threshold = 0,
-                        double imminent_within = 0) {
+                        bool higher, double threshold, double clear, bool from_forecast = false,
+                        double imminent_threshold = 0, double imminent_within = 0) {
     AlertRule r;
     r.id = id;
     r.code = code;
@@ -91,7 +91,7 @@ void Predictor::add_alert_rules() {
     r.higher_is_worse = higher;
     r.threshold = threshold;
     r.clear_threshold = clear;
-    r.min_on_time = a.min_on_time;
+    r.min_on_time = from_forecast ? a.forecast_min_on_time : a.min_on_time;
     r.min_off_time = a.min_off_time;
     r.escalation_time = a.escalation_time;
     r.imminent_threshold = imminent_threshold;
@@ -106,7 +106,7 @@ void Predictor::add_alert_rules() {
     rule_forecast_.push_back(rule("liquefaction_forecast", 9102, h.hold, "LIQUEFACTION FORECAST HOLD " + k,
                                   "probability that hold " + k + " liquefies within the horizon", "",
                                   AlertPriority::kWarning, true, a.forecast_probability,
-                                  0.5 * a.forecast_probability));
+                                  0.5 * a.forecast_probability, true));
     rule_liquefied_.push_back(rule("cargo_liquefied", 9103, h.hold, "CARGO LIQUEFIED HOLD " + k,
                                    "liquefied fraction of hold " + k, "", AlertPriority::kWarning, true,
                                    a.liquefied_fraction, 0.8 * a.liquefied_fraction));
@@ -121,7 +121,8 @@ void Predictor::add_alert_rules() {
   rule_heel_forecast_ = rule("heel_forecast", 9104, 0, "HEEL FROM CARGO SHIFT FORECAST",
                              "probability of a heel beyond the limit within the horizon", "",
                              AlertPriority::kWarning, true, a.heel_forecast_probability,
-                             0.5 * a.heel_forecast_probability, a.heel_alarm_probability, a.heel_alarm_within);
+                             0.5 * a.heel_forecast_probability, true, a.heel_alarm_probability,
+                             a.heel_alarm_within);
   rule_heel_ = rule("heel_from_cargo_shift", 9105, 0, "HEEL FROM CARGO SHIFT", "static heel from the cargo shift",
                     "rad", AlertPriority::kAlarm, true, a.heel_limit, 0.8 * a.heel_limit);
   rule_residual_ = rule("residual_stability", 9106, 0, "RESIDUAL STABILITY LOW",

@@ -111,6 +111,9 @@ struct AlertThresholds {
   double heel_limit = 0.2094;          ///< alarm: static heel from cargo shift [rad] (12 deg)
   double residual_area_min = 0.075;    ///< alarm [m rad]
   double min_on_time = 5;              ///< [s]
+  /// On-time of the forecast rules (9102, 9104) [s]: their value changes only when a forecast
+  /// arrives (every forecast period), so a hold time filters nothing there and only delays.
+  double forecast_min_on_time = 0;
   double min_off_time = 30;            ///< [s]
   double escalation_time = 300;        ///< [s]
 };

@@ -142,16 +142,16 @@ TEST(AlertManager, ChangedListReportsEachRevisionOnce) {
   EXPECT_TRUE(m.take_changed().empty());
 }
 
+// The liquefaction rule's times (5 s on, 30 s off) on the heel forecast's probability.
 AlertRule heel_forecast_rule() {
-  AlertRule r;
+  AlertRule r = liquefaction_rule();
   r.id = "heel_forecast";
+  r.instance = 0;
   r.title = "HEEL FROM CARGO SHIFT FORECAST";
   r.quantity = "probability of a heel beyond the limit within the horizon";
-  r.priority = AlertPriority::kWarning;
+  r.unit = "";
   r.threshold = 0.3;
   r.clear_threshold = 0.15;
-  r.min_on_time = 5;
-  r.min_off_time = 30;
   r.escalation_time = 300;
   r.imminent_threshold = 0.5;
   r.imminent_within = 30;

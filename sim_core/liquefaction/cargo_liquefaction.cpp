@@ -422,7 +422,7 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
   // Passes 1 and 2 in one vectorised loop: pass 1 as above, then steady flow on the peak
   // envelope (most flowing particles at most updates) on the arrays; marks the particles that
   // need pass 3.
-  const bool shared_root = up.ne == 0.5 && up.me == 0.5;
+  const bool shared_root = !point_model_only_ && up.ne == 0.5 && up.me == 0.5;
   const SteadyFlowConstants sc{peak_test,
                                sin_peak_,
                                tol,

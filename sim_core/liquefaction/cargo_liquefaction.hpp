@@ -145,6 +145,11 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   /// Pore water pressure u_i = -ρ_w g ψ(S_i) + u_e,i [Pa].
   double pore_pressure(std::size_t i) const;
 
+  /// On: every particle that moves goes through the point model's update() itself, none through
+  /// the vectorised steady-flow branch (design note item 5). Slower; for checking that branch
+  /// against the point model.
+  void set_point_model_only(bool on) { point_model_only_ = on; }
+
   /// Overwrites particle i's saturation and void ratio (state transfer, assimilation, tests);
   /// the friction of every particle is rewritten from its saturation at the next update.
   void set_particle_state(std::size_t i, double saturation, double void_ratio);
@@ -164,6 +169,7 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   int tracked_ = 0;
   bool started_ = false;
   bool friction_stale_ = true;  ///< rewrite every particle's friction at the next update
+  bool point_model_only_ = false;
   long updates_ = 0, radius_updates_ = 0;
 
   // Filtered stress [Pa] and the deviator at the last update [Pa].

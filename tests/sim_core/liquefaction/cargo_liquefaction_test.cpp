@@ -328,6 +328,48 @@ TEST(CargoLiquefaction, CoupledRollingV4StaysBoundedForAnyUpdateInterval) {
   EXPECT_NEAR(g100, g1, 0.25 * g1) << "k 1: " << g1 << " k 100: " << g100;
 }
 
+TEST(CargoLiquefaction, VectorisedSteadyFlowMatchesThePointModel) {
+  // One update of the V4 cargo taken twice from the same state: with the vectorised steady-flow
+  // branch, and with every moving particle through the point model's update(). They are the
+  // same equations rounded in another order, so the states agree to rounding. Taken at the start
+  // of the roll, while the cargo compacts, and once part of it and then all of it has liquefied;
+  // the branch must have been taken (disks flowing on the peak envelope).
+  dem::CargoModel model(v4_scene());
+  CargoLiquefactionDef def = v4_liquefaction_def();
+  def.update_interval_steps = 1;
+  attach_liquefaction(model, def);
+  const double peak = ubcsand_constants(def.ubcsand).sin_peak * (1.0 - 1e-12);
+  int flowing = 0, moved = 0;
+  for (const double t : {1.0, 6.0, 30.0, 40.0}) {
+    model.advance(std::lround((t - model.time()) / model.dt()));
+    const CargoLiquefaction before = *liquefaction_of(model);
+    dem::CargoModel fast = model, reference = model;
+    dynamic_cast<CargoLiquefaction&>(*reference.process()).set_point_model_only(true);
+    fast.advance(1);
+    reference.advance(1);
+    const CargoLiquefaction& f = *liquefaction_of(fast);
+    const CargoLiquefaction& r = *liquefaction_of(reference);
+    const auto near = [](double a, double b) { return std::fabs(a - b) <= 1e-12 + 1e-9 * std::fabs(b); };
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      EXPECT_PRED2(near, f.saturation()[i], r.saturation()[i]) << "t " << t << " disk " << i;
+      EXPECT_PRED2(near, f.void_ratio()[i], r.void_ratio()[i]) << "t " << t << " disk " << i;
+      EXPECT_PRED2(near, f.excess_pore_pressure()[i], r.excess_pore_pressure()[i])
+          << "t " << t << " disk " << i;
+      EXPECT_PRED2(near, f.plastic_shear_strain()[i], r.plastic_shear_strain()[i])
+          << "t " << t << " disk " << i;
+      EXPECT_PRED2(near, f.plastic_volumetric_strain()[i], r.plastic_volumetric_strain()[i])
+          << "t " << t << " disk " << i;
+      EXPECT_EQ(f.liquefied()[i], r.liquefied()[i]) << "t " << t << " disk " << i;
+      const bool sheared = f.plastic_shear_strain()[i] != before.plastic_shear_strain()[i];
+      moved += sheared;
+      flowing += sheared && f.stress_point(i).stress_ratio >= peak;
+    }
+  }
+  EXPECT_GT(moved, 100);
+  EXPECT_GT(flowing, 100);  // 494 disk-updates flow on the envelope at these four times
+  RecordProperty("flowing", std::to_string(flowing));
+}
+
 TEST(CargoLiquefaction, CloneCopiesTheState) {
   const dem::CargoSceneDef v4 = v4_scene();
     dem::CargoModel model(v4);

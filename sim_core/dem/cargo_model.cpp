@@ -531,14 +531,6 @@ void CargoModel::stage_pair_contacts() {
     const double muri = kRolling ? mur[i] : 0.0;
     const bool i_like0 = ri == r0 && mi == m0;
     double fyi = 0, fzi = 0, ti = 0;
-    // Disk i's stress so far (from the lists of lower disks, which hold it as their j); only
-    // its own list adds to it below (every entry has j > i), so it is kept in a register.
-    double syyi = 0, szzi = 0, syzi = 0;
-    if constexpr (kStress) {
-      syyi = s_yy[i];
-      szzi = s_zz[i];
-      syzi = s_yz[i];
-    }
     const int end = start[i + 1];
     for (int k = start[i]; k < end; ++k) {
       const int j = pj[k];
@@ -641,9 +633,9 @@ void CargoModel::stage_pair_contacts() {
         // Compression positive: minus (force on the particle) x (branch vector). Disk j feels
         // -F at -l_j n: the same F x n (symmetric part), formed once, scaled by its own lever.
         const double pyy = Fy * ny, pzz = Fz * nz, pyz = 0.5 * (Fy * nz + Fz * ny);
-        syyi -= li * pyy;
-        szzi -= li * pzz;
-        syzi -= li * pyz;
+        s_yy[i] -= li * pyy;
+        s_zz[i] -= li * pzz;
+        s_yz[i] -= li * pyz;
         s_yy[j] -= lj * pyy;
         s_zz[j] -= lj * pzz;
         s_yz[j] -= lj * pyz;
@@ -657,11 +649,6 @@ void CargoModel::stage_pair_contacts() {
     fy[i] += fyi;
     fz[i] += fzi;
     tq[i] += ti;
-    if constexpr (kStress) {
-      s_yy[i] = syyi;
-      s_zz[i] = szzi;
-      s_yz[i] = syzi;
-    }
   }
   active_contacts_ = active;
   max_overlap_ = max_overlap;

@@ -467,14 +467,32 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
     const bool steady =
         shared_root && on_peak && mob >= sin_peak_ && loading_direction_[i] == 1;
     if (moves && !steady) {
-      // 4. The strain is the elastic shear strain of the deviator change.
       const double p_eff = mean_effective_[i];
-      const double d_gamma =
-          on_peak ? deviator_change_[i] / elastic_shear_modulus(up, p_eff) : 0.0;
-      ParticleLiquefactionState s;
-      gather(i, s);
-      liquefaction::update(up, constants_, {p_eff, stress_ratio_[i]}, d_gamma, s);
-      scatter(i, s);
+      if (!on_peak && eta_yield > mob && loading_direction_[i] == 1) {
+        // update()'s branch for a particle that keeps loading below the peak (most of the
+        // marked ones), on the arrays: the surface hardens to η_y, then apply_compaction().
+        // The same functions update() calls, so the same bits, without gathering the state.
+        const PlasticIncrement inc = hardening_increment(
+            up, constants_, std::max(p_eff, up.min_mean_stress), mob, eta_yield,
+            plastic_modulus_number(up, reversal_count_[i], dilative_[i]));
+        sin_phi_mob_[i] = eta_yield;
+        plastic_shear_[i] += inc.shear;
+        plastic_volumetric_[i] += inc.volumetric;
+        if (inc.volumetric < 0.0) {
+          dilative_[i] -= inc.volumetric;
+          loading_dilation_[i] -= inc.volumetric;
+        }
+        apply_compaction(up, inc.volumetric, p_eff, saturation_[i], void_ratio_[i],
+                         excess_pore_pressure_[i]);
+      } else {
+        // 4. The strain is the elastic shear strain of the deviator change.
+        const double d_gamma =
+            on_peak ? deviator_change_[i] / elastic_shear_modulus(up, p_eff) : 0.0;
+        ParticleLiquefactionState s;
+        gather(i, s);
+        liquefaction::update(up, constants_, {p_eff, stress_ratio_[i]}, d_gamma, s);
+        scatter(i, s);
+      }
     }
     const double sat = saturation_[i];
     if (sat >= s_sat && !liquefied_[i]) {

@@ -25,14 +25,23 @@ void require(bool ok, const char* message) {
 
 bool finite_positive(double x) { return std::isfinite(x) && x > 0.0; }
 
-// Adds to `increment` the plastic strains of hardening the yield surface from s0 to s1
-// (s0 < s1 <= sin φ_p) at mean effective stress p (floored). With a = R_f / sin φ_p and
-// C = (p/P_A)^(1-np) / (1.5 K):
+}  // namespace
+
+double hardening_log1p(double x) {
+  if (!(std::fabs(x) < 1e-2)) return std::log1p(x);
+  constexpr double c2 = -1.0 / 2, c3 = 1.0 / 3, c4 = -1.0 / 4, c5 = 1.0 / 5, c6 = -1.0 / 6,
+                   c7 = 1.0 / 7, c8 = -1.0 / 8;
+  return x * (1.0 + x * (c2 + x * (c3 + x * (c4 + x * (c5 + x * (c6 + x * (c7 + x * c8)))))));
+}
+
+// The plastic strains of hardening the yield surface from s0 to s1 (s0 < s1 <= sin φ_p) at mean
+// effective stress p (floored). With a = R_f / sin φ_p and C = (p/P_A)^(1-np) / (1.5 K):
 //   dλ     = C ∫ ds / (1 - a s)²               = C (s1 - s0) / ((1 - a s0)(1 - a s1))
 //   dε_v^p = C ∫ (sin φ_cv - s) ds / (1 - a s)² = sin φ_cv dλ - C I1,
 //   I1 = ∫ s ds / (1 - a s)² = (I0 - ln((1 - a s0)/(1 - a s1)) / a) / a.
-void harden(const UbcsandParams& params, const UbcsandConstants& constants, double p, double s0,
-            double s1, double k_number, PlasticIncrement& increment) {
+PlasticIncrement hardening_increment(const UbcsandParams& params,
+                                     const UbcsandConstants& constants, double p, double s0,
+                                     double s1, double k_number) {
   const double sin_cv = constants.sin_cv;
   const double a = constants.hardening_a;
   const double inv_a = constants.inv_hardening_a;
@@ -42,17 +51,7 @@ void harden(const UbcsandParams& params, const UbcsandConstants& constants, doub
   const double ds = s1 - s0;
   const double i0 = ds / (u0 * u1);
   const double i1 = (i0 - hardening_log1p(a * ds / u1) * inv_a) * inv_a;
-  increment.shear += c * i0;
-  increment.volumetric += c * (sin_cv * i0 - i1);
-}
-
-}  // namespace
-
-double hardening_log1p(double x) {
-  if (!(std::fabs(x) < 1e-2)) return std::log1p(x);
-  constexpr double c2 = -1.0 / 2, c3 = 1.0 / 3, c4 = -1.0 / 4, c5 = 1.0 / 5, c6 = -1.0 / 6,
-                   c7 = 1.0 / 7, c8 = -1.0 / 8;
-  return x * (1.0 + x * (c2 + x * (c3 + x * (c4 + x * (c5 + x * (c6 + x * (c7 + x * c8)))))));
+  return {c * i0, c * (sin_cv * i0 - i1)};
 }
 
 UbcsandParams liquefaction_scene_params() { return UbcsandParams{}; }
@@ -148,15 +147,20 @@ double densification_hard(double n1_60) { return std::min(1.0, std::max(0.5, 0.1
 
 double plastic_modulus_number(const UbcsandParams& params,
                               const ParticleLiquefactionState& state) {
+  return plastic_modulus_number(params, state.reversal_count, state.dilative_strain);
+}
+
+double plastic_modulus_number(const UbcsandParams& params, int reversal_count,
+                              double dilative_strain) {
   double k = params.k_g_p;
-  if (state.reversal_count > 0) {
-    k *= (params.secondary_factor + params.reversal_factor * state.reversal_count) *
+  if (reversal_count > 0) {
+    k *= (params.secondary_factor + params.reversal_factor * reversal_count) *
          densification_hard(params.n1_60) * params.fac_hard;
   }
   // exp(-rate ε_dil) <= 1 (ε_dil >= 0): with fac_post = 1 the degradation is exactly 1.
   if (params.fac_post >= 1.0) return k;
   const double degradation =
-      std::max(std::exp(-kPostLiquefactionRate * state.dilative_strain), params.fac_post);
+      std::max(std::exp(-kPostLiquefactionRate * dilative_strain), params.fac_post);
   return k * degradation;
 }
 
@@ -191,8 +195,8 @@ PlasticIncrement update(const UbcsandParams& params, const UbcsandConstants& con
     state.loading_direction = 1;
     const double target = std::min(eta_yield, sin_peak);
     if (target > state.sin_phi_mob) {
-      harden(params, constants, p, state.sin_phi_mob, target,
-             plastic_modulus_number(params, state), increment);
+      increment = hardening_increment(params, constants, p, state.sin_phi_mob, target,
+                                      plastic_modulus_number(params, state));
       state.sin_phi_mob = target;
     }
     if (on_peak) {
@@ -230,22 +234,29 @@ PlasticIncrement update(const UbcsandParams& params, const UbcsandConstants& con
 
 void apply_compaction(const UbcsandParams& params, double plastic_volumetric_strain,
                       double mean_effective_stress, ParticleLiquefactionState& state) {
+  apply_compaction(params, plastic_volumetric_strain, mean_effective_stress, state.saturation,
+                   state.void_ratio, state.excess_pore_pressure);
+}
+
+void apply_compaction(const UbcsandParams& params, double plastic_volumetric_strain,
+                      double mean_effective_stress, double& saturation, double& void_ratio,
+                      double& excess_pore_pressure) {
   if (plastic_volumetric_strain > 0.0) {
     double remaining = plastic_volumetric_strain;
-    if (state.saturation < params.s_sat) {
+    if (saturation < params.s_sat) {
       // Drained: air leaves until the water fills the pores at e_sat = S e / S_sat.
-      const double e = state.void_ratio;
-      const double e_full = std::max(state.saturation * e / params.s_sat, kMinVoidRatio);
+      const double e = void_ratio;
+      const double e_full = std::max(saturation * e / params.s_sat, kMinVoidRatio);
       const double drained_capacity = std::max(e - e_full, 0.0) / (1.0 + e);
       if (remaining < drained_capacity) {
         const double e_new = e - (1.0 + e) * remaining;
-        state.saturation *= e / e_new;
-        state.void_ratio = e_new;
+        saturation *= e / e_new;
+        void_ratio = e_new;
         remaining = 0.0;
       } else {
         const bool pores_full = e_full > kMinVoidRatio;
-        state.saturation = pores_full ? params.s_sat : state.saturation * e / e_full;
-        state.void_ratio = e_full;
+        saturation = pores_full ? params.s_sat : saturation * e / e_full;
+        void_ratio = e_full;
         remaining = pores_full ? remaining - drained_capacity : 0.0;
       }
     }
@@ -253,11 +264,11 @@ void apply_compaction(const UbcsandParams& params, double plastic_volumetric_str
       // Undrained: the skeleton's would-be contraction moves effective stress to the water.
       const double available = std::max(mean_effective_stress, 0.0);
       const double du = elastic_bulk_modulus(params, mean_effective_stress) * remaining;
-      state.excess_pore_pressure += std::min(du, available);
+      excess_pore_pressure += std::min(du, available);
     }
   } else if (plastic_volumetric_strain < 0.0) {
-    apply_dilation(params, -plastic_volumetric_strain, mean_effective_stress, state.saturation,
-                   state.void_ratio, state.excess_pore_pressure);
+    apply_dilation(params, -plastic_volumetric_strain, mean_effective_stress, saturation,
+                   void_ratio, excess_pore_pressure);
   }
 }
 

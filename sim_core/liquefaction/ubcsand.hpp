@@ -187,6 +187,17 @@ PlasticIncrement update(const UbcsandParams& params, const UbcsandConstants& con
 /// volumetric strain increment dε_v^p [-] at mean effective stress p' [Pa].
 void apply_compaction(const UbcsandParams& params, double plastic_volumetric_strain,
                       double mean_effective_stress, ParticleLiquefactionState& state);
+/// The same on the three fields it changes, for callers that keep the state as separate arrays.
+void apply_compaction(const UbcsandParams& params, double plastic_volumetric_strain,
+                      double mean_effective_stress, double& saturation, double& void_ratio,
+                      double& excess_pore_pressure);
+
+/// update()'s hardening of the yield surface from s0 to s1 (s0 < s1 <= sin φ_p) at the floored
+/// mean effective stress p with plastic modulus number k_number: the plastic strain increments
+/// (design note item 1). For callers that keep the state as separate arrays.
+PlasticIncrement hardening_increment(const UbcsandParams& params,
+                                     const UbcsandConstants& constants, double p, double s0,
+                                     double s1, double k_number);
 
 /// x^exponent of the moduli's and the hardening law's power laws: the exponents 0.5, 1 and 0
 /// (every scene's) through sqrt, x and 1, which cost a fraction of a pow; pow otherwise.
@@ -249,6 +260,9 @@ double densification_hard(double n1_60);
 /// The hardening modulus number K [-] now in effect (design note, item 5).
 double plastic_modulus_number(const UbcsandParams& params,
                               const ParticleLiquefactionState& state);
+/// The same from the two fields it reads.
+double plastic_modulus_number(const UbcsandParams& params, int reversal_count,
+                              double dilative_strain);
 
 /// Liquefied when S >= S_sat (§2.3).
 bool is_liquefied(const UbcsandParams& params, const ParticleLiquefactionState& state);

@@ -296,6 +296,8 @@ CargoLiquefaction::CargoLiquefaction(const CargoLiquefactionDef& def, const dem:
   liquefied_at_.assign(n, -1.0);
   attention_.assign(n, 0.0);
   marked_.assign(n, 0);
+  hardening_list_.assign(n, 0);
+  general_list_.assign(n, 0);
   saturation_next_.assign(n, 0.0);
   void_ratio_next_.assign(n, 0.0);
   excess_next_.assign(n, 0.0);
@@ -452,48 +454,63 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
   // Pass 3, scalar, for the marked particles: update() itself for every other branch
   // (hardening below the peak, reversals, unloading), then 6. the liquefied flag and 7.
   // friction. Their indices are collected first without a branch (a test per particle in
-  // the loop mispredicted on the scattered ~10 % marked).
+  // the loop mispredicted on the scattered ~10 % marked), and sorted the same way into those
+  // that keep loading below the peak (most of them) and the rest, so that each loop below runs
+  // one branch of the point model and the CPU overlaps its particles.
   std::size_t marked = 0;
   for (std::size_t i = 0; i < n; ++i) {
     marked_[marked] = static_cast<std::int32_t>(i);
     marked += static_cast<std::size_t>(attention_[i] != 0.0);
   }
+  std::size_t hardening = 0, general = 0;
   for (std::size_t q = 0; q < marked; ++q) {
-    const std::size_t i = static_cast<std::size_t>(marked_[q]);
-    const double eta_yield = yield_ratio_[i];
-    const double mob = sin_phi_mob_[i];
+    const std::int32_t i = marked_[q];
+    const double eta_yield = yield_ratio_[static_cast<std::size_t>(i)];
+    const double mob = sin_phi_mob_[static_cast<std::size_t>(i)];
     const bool on_peak = eta_yield >= peak_test;
     const bool moves = (eta_yield > mob || on_peak) || eta_yield < mob - tol;
-    const bool steady =
-        shared_root && on_peak && mob >= sin_peak_ && loading_direction_[i] == 1;
-    if (moves && !steady) {
-      const double p_eff = mean_effective_[i];
-      if (!on_peak && eta_yield > mob && loading_direction_[i] == 1) {
-        // update()'s branch for a particle that keeps loading below the peak (most of the
-        // marked ones), on the arrays: the surface hardens to η_y, then apply_compaction().
-        // The same functions update() calls, so the same bits, without gathering the state.
-        const PlasticIncrement inc = hardening_increment(
-            up, constants_, std::max(p_eff, up.min_mean_stress), mob, eta_yield,
-            plastic_modulus_number(up, reversal_count_[i], dilative_[i]));
-        sin_phi_mob_[i] = eta_yield;
-        plastic_shear_[i] += inc.shear;
-        plastic_volumetric_[i] += inc.volumetric;
-        if (inc.volumetric < 0.0) {
-          dilative_[i] -= inc.volumetric;
-          loading_dilation_[i] -= inc.volumetric;
-        }
-        apply_compaction(up, inc.volumetric, p_eff, saturation_[i], void_ratio_[i],
-                         excess_pore_pressure_[i]);
-      } else {
-        // 4. The strain is the elastic shear strain of the deviator change.
-        const double d_gamma =
-            on_peak ? deviator_change_[i] / elastic_shear_modulus(up, p_eff) : 0.0;
-        ParticleLiquefactionState s;
-        gather(i, s);
-        liquefaction::update(up, constants_, {p_eff, stress_ratio_[i]}, d_gamma, s);
-        scatter(i, s);
-      }
-    }
+    const bool steady = shared_root && on_peak && mob >= sin_peak_ &&
+                        loading_direction_[static_cast<std::size_t>(i)] == 1;
+    const bool hardens =
+        !on_peak && eta_yield > mob && loading_direction_[static_cast<std::size_t>(i)] == 1;
+    hardening_list_[hardening] = i;
+    general_list_[general] = i;
+    hardening += static_cast<std::size_t>(hardens);
+    general += static_cast<std::size_t>(moves && !steady && !hardens);
+  }
+  for (std::size_t q = 0; q < hardening; ++q) {
+    // update()'s branch for a particle that keeps loading below the peak, on the arrays: the
+    // surface hardens to η_y, then apply_compaction(). The same functions update() calls, so
+    // the same bits, without gathering the state.
+    const std::size_t i = static_cast<std::size_t>(hardening_list_[q]);
+    const double p_eff = mean_effective_[i];
+    const double eta_yield = yield_ratio_[i];
+    const PlasticIncrement inc = hardening_increment(
+        up, constants_, std::max(p_eff, up.min_mean_stress), sin_phi_mob_[i], eta_yield,
+        plastic_modulus_number(up, reversal_count_[i], dilative_[i]));
+    sin_phi_mob_[i] = eta_yield;
+    plastic_shear_[i] += inc.shear;
+    plastic_volumetric_[i] += inc.volumetric;
+    const double dilation = std::max(-inc.volumetric, 0.0);
+    dilative_[i] += dilation;
+    loading_dilation_[i] += dilation;
+    apply_compaction(up, inc.volumetric, p_eff, saturation_[i], void_ratio_[i],
+                     excess_pore_pressure_[i]);
+  }
+  for (std::size_t q = 0; q < general; ++q) {
+    const std::size_t i = static_cast<std::size_t>(general_list_[q]);
+    const double p_eff = mean_effective_[i];
+    // 4. The strain is the elastic shear strain of the deviator change.
+    const bool on_peak = yield_ratio_[i] >= peak_test;
+    const double d_gamma =
+        on_peak ? deviator_change_[i] / elastic_shear_modulus(up, p_eff) : 0.0;
+    ParticleLiquefactionState s;
+    gather(i, s);
+    liquefaction::update(up, constants_, {p_eff, stress_ratio_[i]}, d_gamma, s);
+    scatter(i, s);
+  }
+  for (std::size_t q = 0; q < marked; ++q) {
+    const std::size_t i = static_cast<std::size_t>(marked_[q]);
     const double sat = saturation_[i];
     if (sat >= s_sat && !liquefied_[i]) {
       liquefied_[i] = 1;

@@ -196,6 +196,8 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   // has (exponents other than 0.5: no steady-flow shortcut).
   std::vector<double> attention_;  ///< 1 or 0 (a double: one vector type in pass 2)
   std::vector<std::int32_t> marked_;  ///< indices of the particles with attention, in order
+  // Of those, the ones that keep loading below the peak and the others that move.
+  std::vector<std::int32_t> hardening_list_, general_list_;
   std::vector<double> saturation_next_, void_ratio_next_, excess_next_;
   std::vector<std::int32_t> no_direction_;
 };

@@ -228,8 +228,10 @@ int main(int argc, char** argv) {
   for (auto* which : {&seconds_per_step(), &cpu_seconds_per_step()}) {
     auto& m = *which;
     if (!(m.count(0) && m.count(1) && m.count(10))) continue;
-    std::printf("%sV4 (256 disks, %s): DEM step %.3g us; with liquefaction every step %.3g us (+%.1f %%); "
-                "every 10 steps %.3g us (+%.1f %%)\n",
+    // Separate benchmarks, each variant's fastest repetition: on a shared machine these may come
+    // from different moments (the side-by-side line below is the one to quote).
+    std::printf("%sV4 (256 disks, %s, fastest of separate runs): DEM step %.3g us; with liquefaction "
+                "every step %.3g us (+%.1f %%); every 10 steps %.3g us (+%.1f %%)\n",
                 which == &seconds_per_step() ? "\n" : "", which == &seconds_per_step() ? "wall" : "CPU",
                 m[0] * 1e6, m[1] * 1e6, 100.0 * (m[1] / m[0] - 1.0), m[10] * 1e6,
                 100.0 * (m[10] / m[0] - 1.0));

@@ -464,24 +464,23 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
   }
   std::size_t hardening = 0, general = 0;
   for (std::size_t q = 0; q < marked; ++q) {
-    const std::int32_t i = marked_[q];
-    const double eta_yield = yield_ratio_[static_cast<std::size_t>(i)];
-    const double mob = sin_phi_mob_[static_cast<std::size_t>(i)];
+    const std::size_t i = static_cast<std::size_t>(marked_[q]);
+    const double eta_yield = yield_ratio_[i];
+    const double mob = sin_phi_mob_[i];
     const bool on_peak = eta_yield >= peak_test;
     const bool moves = (eta_yield > mob || on_peak) || eta_yield < mob - tol;
-    const bool steady = shared_root && on_peak && mob >= sin_peak_ &&
-                        loading_direction_[static_cast<std::size_t>(i)] == 1;
-    const bool hardens =
-        !on_peak && eta_yield > mob && loading_direction_[static_cast<std::size_t>(i)] == 1;
-    hardening_list_[hardening] = i;
-    general_list_[general] = i;
+    const bool loading = loading_direction_[i] == 1;
+    const bool steady = shared_root && on_peak && mob >= sin_peak_ && loading;
+    const bool hardens = !point_model_only_ && !on_peak && eta_yield > mob && loading;
+    hardening_list_[hardening] = marked_[q];
+    general_list_[general] = marked_[q];
     hardening += static_cast<std::size_t>(hardens);
     general += static_cast<std::size_t>(moves && !steady && !hardens);
   }
   for (std::size_t q = 0; q < hardening; ++q) {
     // update()'s branch for a particle that keeps loading below the peak, on the arrays: the
-    // surface hardens to η_y, then apply_compaction(). The same functions update() calls, so
-    // the same bits, without gathering the state.
+    // surface hardens to η_y, then the increment is applied. The same functions update()
+    // calls, so the same bits, without gathering the state.
     const std::size_t i = static_cast<std::size_t>(hardening_list_[q]);
     const double p_eff = mean_effective_[i];
     const double eta_yield = yield_ratio_[i];
@@ -489,13 +488,9 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
         up, constants_, std::max(p_eff, up.min_mean_stress), sin_phi_mob_[i], eta_yield,
         plastic_modulus_number(up, reversal_count_[i], dilative_[i]));
     sin_phi_mob_[i] = eta_yield;
-    plastic_shear_[i] += inc.shear;
-    plastic_volumetric_[i] += inc.volumetric;
-    const double dilation = std::max(-inc.volumetric, 0.0);
-    dilative_[i] += dilation;
-    loading_dilation_[i] += dilation;
-    apply_compaction(up, inc.volumetric, p_eff, saturation_[i], void_ratio_[i],
-                     excess_pore_pressure_[i]);
+    apply_plastic_increment(up, inc, p_eff, plastic_shear_[i], plastic_volumetric_[i],
+                            dilative_[i], loading_dilation_[i], saturation_[i], void_ratio_[i],
+                            excess_pore_pressure_[i]);
   }
   for (std::size_t q = 0; q < general; ++q) {
     const std::size_t i = static_cast<std::size_t>(general_list_[q]);

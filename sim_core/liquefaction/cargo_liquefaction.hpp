@@ -149,8 +149,8 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   double pore_pressure(std::size_t i) const;
 
   /// On: every particle that moves goes through the point model's update() itself, none through
-  /// the vectorised steady-flow branch (design note item 5). Slower; for checking that branch
-  /// against the point model.
+  /// the vectorised steady-flow branch (design note item 5) or pass 3's hardening on the arrays.
+  /// Slower; for checking those paths against the point model.
   void set_point_model_only(bool on) { point_model_only_ = on; }
 
   /// Overwrites particle i's saturation and void ratio (state transfer, assimilation, tests);

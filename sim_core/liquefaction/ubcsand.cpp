@@ -222,14 +222,26 @@ PlasticIncrement update(const UbcsandParams& params, const UbcsandConstants& con
     state.sin_phi_mob = eta_yield;
   }
 
-  state.plastic_shear_strain += increment.shear;
-  state.plastic_volumetric_strain += increment.volumetric;
-  if (increment.volumetric < 0.0) {
-    state.dilative_strain -= increment.volumetric;
-    state.loading_dilation -= increment.volumetric;
-  }
-  apply_compaction(params, increment.volumetric, stress.mean_effective_stress, state);
+  apply_plastic_increment(params, increment, stress.mean_effective_stress,
+                          state.plastic_shear_strain, state.plastic_volumetric_strain,
+                          state.dilative_strain, state.loading_dilation, state.saturation,
+                          state.void_ratio, state.excess_pore_pressure);
   return increment;
+}
+
+void apply_plastic_increment(const UbcsandParams& params, const PlasticIncrement& increment,
+                             double mean_effective_stress, double& plastic_shear_strain,
+                             double& plastic_volumetric_strain, double& dilative_strain,
+                             double& loading_dilation, double& saturation, double& void_ratio,
+                             double& excess_pore_pressure) {
+  plastic_shear_strain += increment.shear;
+  plastic_volumetric_strain += increment.volumetric;
+  if (increment.volumetric < 0.0) {
+    dilative_strain -= increment.volumetric;
+    loading_dilation -= increment.volumetric;
+  }
+  apply_compaction(params, increment.volumetric, mean_effective_stress, saturation, void_ratio,
+                   excess_pore_pressure);
 }
 
 void apply_compaction(const UbcsandParams& params, double plastic_volumetric_strain,

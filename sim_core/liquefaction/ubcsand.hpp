@@ -192,6 +192,15 @@ void apply_compaction(const UbcsandParams& params, double plastic_volumetric_str
                       double mean_effective_stress, double& saturation, double& void_ratio,
                       double& excess_pore_pressure);
 
+/// update()'s last step on separate fields (for callers that keep the state as arrays): adds
+/// the plastic strains of `increment`, its dilative part to the dilative and loading-dilation
+/// strains, then apply_compaction() at the mean effective stress p' [Pa].
+void apply_plastic_increment(const UbcsandParams& params, const PlasticIncrement& increment,
+                             double mean_effective_stress, double& plastic_shear_strain,
+                             double& plastic_volumetric_strain, double& dilative_strain,
+                             double& loading_dilation, double& saturation, double& void_ratio,
+                             double& excess_pore_pressure);
+
 /// update()'s hardening of the yield surface from s0 to s1 (s0 < s1 <= sin φ_p) at the floored
 /// mean effective stress p with plastic modulus number k_number: the plastic strain increments
 /// (design note item 1). For callers that keep the state as separate arrays.

@@ -330,8 +330,9 @@ TEST(CargoLiquefaction, CoupledRollingV4StaysBoundedForAnyUpdateInterval) {
 
 TEST(CargoLiquefaction, VectorisedSteadyFlowMatchesThePointModel) {
   // One update of the V4 cargo taken twice from the same state: with the vectorised steady-flow
-  // branch, and with every moving particle through the point model's update(). They are the
-  // same equations rounded in another order, so the states agree to rounding. Taken at the start
+  // branch and pass 3's hardening on the arrays, and with every moving particle through the
+  // point model's update(). The steady-flow branch is the same equations rounded in another
+  // order (the hardening the same calls), so the states agree to rounding. Taken at the start
   // of the roll, while the cargo compacts, and once part of it and then all of it has liquefied;
   // the branch must have been taken (disks flowing on the peak envelope).
   dem::CargoModel model(v4_scene());

@@ -62,7 +62,7 @@
 // has it; pass 3 runs, scalar, only for the particles pass 2 marks (another branch of the
 // point model, a first saturation, friction due), collected into a list first and sorted into
 // those that keep loading below the peak, which harden on the arrays through the point model's
-// own hardening_increment() and apply_compaction() (the same bits as update()), and the rest,
+// own hardening_increment() and apply_plastic_increment() (the same bits as update()), and the rest,
 // which go through update() itself.
 // The friction-angle sines and the hardening law's a = R_f / sin φ_p are computed once; the
 // exponents 0.5 of the moduli and the hardening law are square roots, G and K_B share one, and

@@ -4,6 +4,11 @@ add_library(holdwatch_sim_core STATIC ${SIM_CORE_SOURCES})
 target_include_directories(holdwatch_sim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holdwatch_sim_core PUBLIC Eigen3::Eigen)
 holdwatch_project_target(holdwatch_sim_core)
+# The liquefaction's vector loops are also compiled for AVX2 and AVX-512 and picked at load
+# time (HOLDWATCH_VECTOR_CLONES, liquefaction/cargo_liquefaction.cpp). For AVX-512 GCC would
+# otherwise fuse a * b + c into one FMA, rounded once, and a run's results would depend on the
+# CPU it runs on: with contraction off every version gives the same bits.
+target_compile_options(holdwatch_sim_core PRIVATE -ffp-contract=off)
 # The liquefaction update's first pass over the particles vectorises only when sqrt need not
 # set errno (its arguments are sums of squares) and the compiler may evaluate the guarded
 # division and comparisons unconditionally (no FP traps are enabled). Results are unchanged.

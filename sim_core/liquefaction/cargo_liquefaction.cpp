@@ -69,10 +69,11 @@ inline FilteredStress filter_stress(std::size_t i, double weight, double area_fa
 
 // Pass 1 alone, for the first update (no flow yet). A function of its own so that the compiler
 // takes the arrays as unaliased (restrict on parameters) and vectorises the loop.
-// The passes are also compiled for AVX2 (4 doubles a vector), chosen at load time where the CPU
-// has it; no FMA contraction (ISO C++ mode), so both versions give the same bits.
+// The passes are also compiled for AVX2 (4 doubles a vector) and AVX-512 (8), the version
+// chosen at load time for the CPU. sim_core is built without FMA contraction
+// (sim_core/CMakeLists.txt), so every version gives the same bits.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define HOLDWATCH_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#define HOLDWATCH_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define HOLDWATCH_VECTOR_CLONES
 #endif

@@ -5,7 +5,7 @@ target_include_directories(holdwatch_sim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(holdwatch_sim_core PUBLIC Eigen3::Eigen)
 holdwatch_project_target(holdwatch_sim_core)
 # The liquefaction's vector loops are also compiled for AVX2 and AVX-512 and picked at load
-# time (HOLDWATCH_VECTOR_CLONES, liquefaction/cargo_liquefaction.cpp). For AVX-512 GCC would
+# time (sim_core/common/vector_clones.hpp). For AVX-512 GCC would
 # otherwise fuse a * b + c into one FMA, rounded once, and a run's results would depend on the
 # CPU it runs on: with contraction off every version gives the same bits.
 target_compile_options(holdwatch_sim_core PRIVATE -ffp-contract=off)
@@ -14,3 +14,6 @@ target_compile_options(holdwatch_sim_core PRIVATE -ffp-contract=off)
 # division and comparisons unconditionally (no FP traps are enabled). Results are unchanged.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/liquefaction/cargo_liquefaction.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# The pair-constant refresh (cargo_model.cpp) vectorises its square root likewise.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dem/cargo_model.cpp
+                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

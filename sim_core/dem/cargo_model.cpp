@@ -1,5 +1,7 @@
 #include "sim_core/dem/cargo_model.hpp"
 
+#include "sim_core/common/vector_clones.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,6 +19,25 @@ namespace holdwatch::dem {
 namespace {
 
 constexpr int kStageCount = static_cast<int>(StageId::kCount);
+
+// refresh_pair_constants()'s loop over the entries, each with its owner i and neighbour j: the
+// general case of stage_pair_contacts() with one division by r_i + r_j and
+// sqrt(mc ks) = sqrt(mc kn) sqrt(1/kappa) (the same formulas, rounded in another order).
+// A function of its own (restrict parameters) so that it vectorises.
+HOLDWATCH_VECTOR_CLONES void pair_constants_pass(std::size_t count, double E_t, double beta_n2,
+                                                 double beta_s2_root, const int* __restrict pi,
+                                                 const int* __restrict pj,
+                                                 const double* __restrict rad,
+                                                 const double* __restrict pm,
+                                                 PairConstants* __restrict pc) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const double ri = rad[pi[k]], rj = rad[pj[k]];
+    const double inv_rsum = 1.0 / (ri + rj);
+    const double kn = E_t * (std::min(ri, rj) * inv_rsum);
+    const double root = std::sqrt(pm[k] * kn);
+    pc[k] = {kn, beta_n2 * root, beta_s2_root * root, ri * rj * inv_rsum};
+  }
+}
 
 std::string fmt(double v) {
   char buf[32];
@@ -214,6 +235,7 @@ void CargoModel::build_cells() {
   }
   pair_j_.assign(capacity, 0);
   pair_j_old_.assign(capacity, 0);
+  pair_i_.assign(capacity, 0);
   pair_hist_.assign(capacity, {});
   pair_hist_old_.assign(capacity, {});
   pair_const_.clear();
@@ -341,6 +363,8 @@ void CargoModel::rebuild_neighbours() {
     }
     // Sorted by j so that the next rebuild can merge.
     std::sort(pair_j_.begin() + pair_start_[i], pair_j_.begin() + static_cast<long>(count));
+    std::fill(pair_i_.begin() + pair_start_[i], pair_i_.begin() + static_cast<long>(count),
+              static_cast<int>(i));
     if (have_old) {
       carry_history(pair_j_.data(), pair_hist_.data(), pair_start_[i], static_cast<int>(count), pair_j_old_.data(),
                     pair_hist_old_.data(), pair_start_old_[i], pair_start_old_[i + 1]);
@@ -655,9 +679,7 @@ void CargoModel::stage_pair_contacts() {
 }
 
 void CargoModel::refresh_pair_constants() {
-  // The general case of stage_pair_contacts() with one division by r_i + r_j and
-  // sqrt(mc ks) = sqrt(mc kn) sqrt(1/kappa) (the same formulas, rounded in another order).
-  // The reduced mass m_i m_j / (m_i + m_j) changes only with the lists (a process changes
+  // pair_constants_pass() over the entries. The reduced mass m_i m_j / (m_i + m_j) changes only with the lists (a process changes
   // radii, not masses): kept per entry, computed at the first refresh after a rebuild.
   const ContactDef& cd = scene_.contact;
   const double E_t = 2.0 * scene_.thickness * cd.effective_modulus;
@@ -679,16 +701,7 @@ void CargoModel::refresh_pair_constants() {
     }
     pair_mass_valid_ = true;
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    const double ri = rad[i];
-    for (int k = pair_start_[i], end = pair_start_[i + 1]; k < end; ++k) {
-      const double rj = rad[pj[k]];
-      const double inv_rsum = 1.0 / (ri + rj);
-      const double kn = E_t * (std::min(ri, rj) * inv_rsum);
-      const double root = std::sqrt(pm[k] * kn);
-      pc[k] = {kn, beta_n2 * root, beta_s2_root * root, ri * rj * inv_rsum};
-    }
-  }
+  pair_constants_pass(pair_count_, E_t, beta_n2, beta_s2_root, pair_i_.data(), pj, rad, pm, pc);
 }
 
 void CargoModel::allocate_stress() {

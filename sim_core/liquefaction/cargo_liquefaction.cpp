@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim_core/common/constants.hpp"
+#include "sim_core/common/vector_clones.hpp"
 #include "sim_core/liquefaction/friction_laws.hpp"
 
 namespace holdwatch::liquefaction {
@@ -69,14 +70,7 @@ inline FilteredStress filter_stress(std::size_t i, double weight, double area_fa
 
 // Pass 1 alone, for the first update (no flow yet). A function of its own so that the compiler
 // takes the arrays as unaliased (restrict on parameters) and vectorises the loop.
-// The passes are also compiled for AVX2 (4 doubles a vector) and AVX-512 (8), the version
-// chosen at load time for the CPU. sim_core is built without FMA contraction
-// (sim_core/CMakeLists.txt), so every version gives the same bits.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define HOLDWATCH_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define HOLDWATCH_VECTOR_CLONES
-#endif
+// The passes are also compiled for AVX2 and AVX-512 (HOLDWATCH_VECTOR_CLONES).
 
 template <bool kCohesion>
 HOLDWATCH_VECTOR_CLONES void filter_stress_pass(std::size_t n, double weight, double area_factor, double min_p,

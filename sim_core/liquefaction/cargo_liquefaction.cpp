@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim_core/common/constants.hpp"
+#include "sim_core/common/nonzero_indices.hpp"
 #include "sim_core/common/vector_clones.hpp"
 #include "sim_core/liquefaction/friction_laws.hpp"
 
@@ -290,7 +291,7 @@ CargoLiquefaction::CargoLiquefaction(const CargoLiquefactionDef& def, const dem:
   liquefied_.assign(n, 0);
   liquefied_at_.assign(n, -1.0);
   attention_.assign(n, 0.0);
-  marked_.assign(n, 0);
+  marked_.assign(n + kNonzeroIndicesSlack, 0);
   hardening_list_.assign(n, 0);
   general_list_.assign(n, 0);
   saturation_next_.assign(n, 0.0);
@@ -452,11 +453,7 @@ void CargoLiquefaction::update(dem::CargoModel& model, double elapsed) {
   // the loop mispredicted on the scattered ~10 % marked), and sorted the same way into those
   // that keep loading below the peak (most of them) and the rest, so that each loop below runs
   // one branch of the point model and the CPU overlaps its particles.
-  std::size_t marked = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    marked_[marked] = static_cast<std::int32_t>(i);
-    marked += static_cast<std::size_t>(attention_[i] != 0.0);
-  }
+  const std::size_t marked = nonzero_indices(attention_.data(), n, marked_.data());
   std::size_t hardening = 0, general = 0;
   for (std::size_t q = 0; q < marked; ++q) {
     const std::size_t i = static_cast<std::size_t>(marked_[q]);

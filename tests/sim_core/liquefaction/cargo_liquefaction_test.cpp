@@ -127,6 +127,29 @@ TEST(CargoLiquefaction, FrictionFollowsSaturationAndRadiusFollowsVolume) {
   EXPECT_TRUE(model.observe().finite);
 }
 
+TEST(CargoLiquefaction, ARadiusChangedFromOutsideIsRewrittenAtTheNextUpdate) {
+  // The DEM radius of one resting disk is set by hand (its void ratio stays inside its radius
+  // window): the next update finds the radius it did not write and writes every radius again.
+  dem::CargoSceneDef scene = v4_scene();
+  dem::CargoModel model(scene);
+  CargoLiquefactionDef def = v4_liquefaction_def();
+  def.update_interval_steps = 1;
+  CargoLiquefaction& l = attach_liquefaction(model, def);
+  model.advance(20);
+  const long writes = l.radius_updates();
+  const std::size_t i = l.size() / 2;
+  const double r_before = model.particles().radius[i];
+  dem::ParticleArrays& p = model.mutable_particles();
+  p.radius[i] = 0.9 * r_before;
+  model.radii_changed();
+  model.advance(1);
+  EXPECT_EQ(l.radius_updates(), writes + 1);
+  const double target = 0.01 * std::sqrt((1 + l.void_ratio()[i]) / 2.0);
+  EXPECT_NEAR(model.particles().radius[i], target, def.radius_tolerance * 0.01 * 1.0001);
+  model.advance(1);
+  EXPECT_EQ(l.radius_updates(), writes + 1) << "written once, then the radius is its own again";
+}
+
 TEST(CargoLiquefaction, SaturationNearOneAndNearResidualStayFinite) {
   for (double s0 : {0.999, 1e-6}) {
     const dem::CargoSceneDef v4 = v4_scene();

@@ -1,7 +1,5 @@
 #include "sim_core/dem/cargo_model.hpp"
 
-#include "sim_core/common/vector_clones.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +11,7 @@
 
 #include "sim_core/common/constants.hpp"
 #include "sim_core/common/random.hpp"
+#include "sim_core/common/vector_clones.hpp"
 #include "sim_core/liquefaction/friction_laws.hpp"
 
 namespace holdwatch::dem {
@@ -235,11 +234,11 @@ void CargoModel::build_cells() {
   }
   pair_j_.assign(capacity, 0);
   pair_j_old_.assign(capacity, 0);
-  pair_i_.assign(capacity, 0);
   pair_hist_.assign(capacity, {});
   pair_hist_old_.assign(capacity, {});
   pair_const_.clear();
   pair_mass_.clear();
+  pair_i_.clear();
   if (with_stress_) allocate_stress();
   // A disk can touch at most a few wall features (a corner: two segments and one vertex).
   const std::size_t wall_capacity = n * 4;
@@ -363,8 +362,6 @@ void CargoModel::rebuild_neighbours() {
     }
     // Sorted by j so that the next rebuild can merge.
     std::sort(pair_j_.begin() + pair_start_[i], pair_j_.begin() + static_cast<long>(count));
-    std::fill(pair_i_.begin() + pair_start_[i], pair_i_.begin() + static_cast<long>(count),
-              static_cast<int>(i));
     if (have_old) {
       carry_history(pair_j_.data(), pair_hist_.data(), pair_start_[i], static_cast<int>(count), pair_j_old_.data(),
                     pair_hist_old_.data(), pair_start_old_[i], pair_start_old_[i + 1]);
@@ -679,8 +676,9 @@ void CargoModel::stage_pair_contacts() {
 }
 
 void CargoModel::refresh_pair_constants() {
-  // pair_constants_pass() over the entries. The reduced mass m_i m_j / (m_i + m_j) changes only with the lists (a process changes
-  // radii, not masses): kept per entry, computed at the first refresh after a rebuild.
+  // pair_constants_pass() over the entries. The reduced mass m_i m_j / (m_i + m_j) and each
+  // entry's owner i change only with the lists (a process changes radii, not masses): kept per
+  // entry, set at the first refresh after a rebuild.
   const ContactDef& cd = scene_.contact;
   const double E_t = 2.0 * scene_.thickness * cd.effective_modulus;
   const double beta_n2 = 2.0 * cd.damping_normal;
@@ -691,17 +689,19 @@ void CargoModel::refresh_pair_constants() {
   const int* __restrict pj = pair_j_.data();
   PairConstants* __restrict pc = pair_const_.data();
   double* __restrict pm = pair_mass_.data();
+  int* __restrict pi = pair_i_.data();
   if (!pair_mass_valid_) {
     for (std::size_t i = 0; i < n; ++i) {
       const double mi = mass[i];
       for (int k = pair_start_[i], end = pair_start_[i + 1]; k < end; ++k) {
         const double mj = mass[pj[k]];
         pm[k] = mi * mj / (mi + mj);
+        pi[k] = static_cast<int>(i);
       }
     }
     pair_mass_valid_ = true;
   }
-  pair_constants_pass(pair_count_, E_t, beta_n2, beta_s2_root, pair_i_.data(), pj, rad, pm, pc);
+  pair_constants_pass(pair_count_, E_t, beta_n2, beta_s2_root, pi, pj, rad, pm, pc);
 }
 
 void CargoModel::allocate_stress() {
@@ -877,6 +877,7 @@ void CargoModel::attach_process(std::unique_ptr<ParticleProcess> process, int in
   if (pair_const_.size() != pair_j_.size()) {
     pair_const_.assign(pair_j_.size(), PairConstants{});
     pair_mass_.assign(pair_j_.size(), 0.0);
+    pair_i_.assign(pair_j_.size(), 0);
     pair_mass_valid_ = false;
   }
   process_ = ProcessHandle(std::move(process));
@@ -1013,6 +1014,7 @@ void CargoModel::radii_adjusted() {
   if (pair_const_.size() != pair_j_.size()) {
     pair_const_.assign(pair_j_.size(), PairConstants{});
     pair_mass_.assign(pair_j_.size(), 0.0);
+    pair_i_.assign(pair_j_.size(), 0);
     pair_mass_valid_ = false;
   }
   refresh_pair_constants();

@@ -258,9 +258,9 @@ class CargoModel {
   std::vector<ContactHistory> pair_hist_old_;
   /// Per list entry once radii vary (radii_vary_), refreshed when radii change or lists rebuild.
   std::vector<PairConstants> pair_const_;
-  std::vector<int> pair_i_;        ///< owner i of each entry (pair_j_ its neighbour)
   std::vector<double> pair_mass_;  ///< reduced mass per entry, with pair_const_ [kg]
-  bool pair_mass_valid_ = false;   ///< pair_mass_ matches the lists and masses
+  std::vector<int> pair_i_;        ///< owner i of each entry (pair_j_ its neighbour), likewise
+  bool pair_mass_valid_ = false;   ///< pair_mass_ and pair_i_ match the lists and masses
   std::size_t pair_count_ = 0;
   std::vector<int> wall_start_, wall_k_;
   std::vector<ContactHistory> wall_hist_;

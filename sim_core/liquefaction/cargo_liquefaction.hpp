@@ -58,12 +58,13 @@
 //
 // Cost (docs/performance.md): pass 1 over all particles (stress, filter, p', η, η_y, |Δs|)
 // and pass 2 (item 5's steady flow on the peak envelope, with apply_dilation's two cases as
-// selects) run as one branch-free loop that vectorises, also compiled for AVX2 where the CPU
-// has it; pass 3 runs, scalar, only for the particles pass 2 marks (another branch of the
-// point model, a first saturation, friction due), collected into a list first and sorted into
-// those that keep loading below the peak, which harden on the arrays through the point model's
-// own hardening_increment() and apply_plastic_increment() (the same bits as update()), and the rest,
-// which go through update() itself.
+// selects) run as one branch-free loop that vectorises, also compiled for AVX2 and AVX-512
+// where the CPU has them. Pass 3 runs, scalar, only for the particles pass 2 marks (another
+// branch of the point model, a first saturation, friction due), listed first (by AVX-512
+// compress where the CPU has it, nonzero_indices()) and sorted into those that keep loading
+// below the peak, which harden on the arrays through the point model's own
+// hardening_increment() and apply_plastic_increment() (the same bits as update()), and the
+// rest, which go through update() itself.
 // The friction-angle sines and the hardening law's a = R_f / sin φ_p are computed once; the
 // exponents 0.5 of the moduli and the hardening law are square roots, G and K_B share one, and
 // its reciprocal comes from 1/p' (already formed for η). The radius write is a vectorised pass.

@@ -9,10 +9,12 @@ holdwatch_project_target(holdwatch_sim_core)
 # otherwise fuse a * b + c into one FMA, rounded once, and a run's results would depend on the
 # CPU it runs on: with contraction off every version gives the same bits.
 target_compile_options(holdwatch_sim_core PRIVATE -ffp-contract=off)
-# The liquefaction update's first pass over the particles vectorises only when sqrt need not
-# set errno (its arguments are sums of squares) and the compiler may evaluate the guarded
-# division and comparisons unconditionally (no FP traps are enabled). Results are unchanged.
+# The liquefaction update's first pass over the particles and the neighbour lists' skin test
+# vectorise only when sqrt need not set errno (its arguments are sums of squares) and the
+# compiler may evaluate the guarded division and comparisons unconditionally (no FP traps are
+# enabled). Results are unchanged.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/liquefaction/cargo_liquefaction.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/dem/neighbour_skin.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # The pair-constant refresh (cargo_model.cpp) vectorises its square root likewise.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dem/cargo_model.cpp

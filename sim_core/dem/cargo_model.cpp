@@ -12,6 +12,7 @@
 #include "sim_core/common/constants.hpp"
 #include "sim_core/common/random.hpp"
 #include "sim_core/common/vector_clones.hpp"
+#include "sim_core/dem/neighbour_skin.hpp"
 #include "sim_core/liquefaction/friction_laws.hpp"
 
 namespace holdwatch::dem {
@@ -253,44 +254,14 @@ void CargoModel::build_cells() {
 bool CargoModel::needs_rebuild() const {
   if (force_rebuild_) return true;
   const std::size_t n = p_.size();
-  const double limit2 = 0.25 * skin_ * skin_;
-  const double* __restrict y = p_.y.data();
-  const double* __restrict z = p_.z.data();
-  const double* __restrict y0 = y_ref_.data();
-  const double* __restrict z0 = z_ref_.data();
-  // Blocks without an early exit vectorise; the answer is the same as a test per disk.
-  constexpr std::size_t kBlock = 256;
+  // Each disk may use half the skin (neighbour_skin.hpp); radius growth counts once a process
+  // has changed radii since the last rebuild.
   if (radii_grown_) {
-    // A pair left out of the list was at least r_i + r_j + skin apart; it can touch only once
-    // the displacements and radius growths of both disks add up to the skin, so each disk may
-    // use half of it: rebuild when |displacement| + growth > skin / 2. Shrinking costs nothing.
-    const double* __restrict r = p_.radius.data();
-    const double* __restrict r0 = r_ref_.data();
-    const double half_skin = 0.5 * skin_;
-    for (std::size_t b = 0; b < n; b += kBlock) {
-      const std::size_t e = std::min(n, b + kBlock);
-      int moved = 0;
-      for (std::size_t i = b; i < e; ++i) {
-        const double dy = y[i] - y0[i];
-        const double dz = z[i] - z0[i];
-        const double room = half_skin - std::max(r[i] - r0[i], 0.0);
-        moved |= static_cast<int>(room < 0.0) | static_cast<int>(dy * dy + dz * dz > room * room);
-      }
-      if (moved) return true;
-    }
-    return false;
+    return any_moved_or_grown(n, p_.y.data(), p_.z.data(), y_ref_.data(), z_ref_.data(),
+                              p_.radius.data(), r_ref_.data(), 0.5 * skin_);
   }
-  for (std::size_t b = 0; b < n; b += kBlock) {
-    const std::size_t e = std::min(n, b + kBlock);
-    int moved = 0;
-    for (std::size_t i = b; i < e; ++i) {
-      const double dy = y[i] - y0[i];
-      const double dz = z[i] - z0[i];
-      moved |= static_cast<int>(dy * dy + dz * dz > limit2);
-    }
-    if (moved) return true;
-  }
-  return false;
+  return any_moved(n, p_.y.data(), p_.z.data(), y_ref_.data(), z_ref_.data(),
+                   0.25 * skin_ * skin_);
 }
 
 void CargoModel::rebuild_neighbours() {

@@ -55,7 +55,8 @@ waves: {type: jonswap, significant_height_m: 7.0, peak_period_s: 13.5, gamma: 3.
 # Liquefaction (physics.md 2): the V4 constants (v4_roll_liquefaction.yaml) except K_G^p. The
 # hardening rate scales as (p/P_A)^np P_A/p_m, ten times lower at the ~100 kPa of a ship's hold
 # than at the ~1 kPa of the 0.5 m container, so K_G^p was raised to 10 (calibrated here: with it
-# hold 3 crosses 50 % liquefied at about 120 s in this sea and the drier holds do not liquefy
+# hold 3 crosses 50 % liquefied at about 110-120 s in s1_supramax_liquefaction.yaml's Hs 5 m sea
+# and the drier holds do not liquefy
 # within 240 s; K_G^p 1.5 liquefies every hold within a minute, 40 only hold 3 to 23 % in 240 s;
 # command: holdwatch run <this> --set time.duration_s=240 --set liquefaction.ubcsand.k_g_p=K).
 # Initial porosity 0.68

@@ -12,9 +12,12 @@
 #   K_G^p = 0.3: 14.2 s   1.0: 37.1 s   1.5: 51.2 s   2.0: 69.7 s   3.0: not in 70 s (87.5 %)
 # K_G^p = 1.5 is chosen (the source's 50 s). Re-run after the update's numerical changes
 # (square roots for the 0.5 power laws, symmetric stress sums, friction past a 1e-6 step in S):
-# 1.5: 52.2 s (first particle 11.2 s, tracked particle 29.4 s); the other rows were not re-run. physics.md's K_G^p = 1e5 gives no liquefaction at
-# all: at the cargo's stresses (p' ~ 0.1-2 kPa, against P_A = 100 kPa) the hardening law's
-# (P_A/p')^(1-np) makes the surface 1e5 times too stiff for a 2D disk model of this size.
+# 1.5: 52.2 s (first particle 11.2 s, tracked particle 29.4 s); the other rows were not re-run.
+# Later changes that only round differently moved it between 46 and 52 s (the roll amplifies
+# rounding); now 49.2 s (first particle 12.1 s, tracked particle 30.2 s, 50 % at 27.9 s).
+# physics.md's K_G^p = 1e5 gives no liquefaction at all: at the cargo's stresses (p' ~ 0.1-2
+# kPa, against P_A = 100 kPa) the hardening law's (P_A/p')^(1-np) makes the surface 1e5 times
+# too stiff for a 2D disk model of this size.
 # Densification off (secondary_factor 1, reversal_factor 0): each disk sees several stress
 # reversals per roll cycle plus noise, and UBC3D-PLM's a + b n_rev = 4 + n_rev/2 stiffened the
 # cargo so much that saturation stalled near 0.63 in 70 s even at K_G^p = 0.15.

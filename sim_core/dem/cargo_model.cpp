@@ -453,7 +453,7 @@ void CargoModel::stage_body_forces() {
 }
 
 template <bool kRolling, bool kStress>
-void CargoModel::stage_pair_contacts() {
+HOLDWATCH_FMA_CLONES void CargoModel::stage_pair_contacts() {
   const ContactDef& cd = scene_.contact;
   const double E_t = 2.0 * scene_.thickness * cd.effective_modulus;
   const double beta_n2 = 2.0 * cd.damping_normal, beta_s2 = 2.0 * cd.damping_shear;
@@ -624,13 +624,15 @@ void CargoModel::stage_pair_contacts() {
       if constexpr (kStress) {
         // Compression positive: minus (force on the particle) x (branch vector). Disk j feels
         // -F at -l_j n: the same F x n (symmetric part), formed once, scaled by its own lever.
+        // Each term is added by a fused multiply-add (one rounding): the same bits on every CPU
+        // and, in the x86-64-v3 version, a third of this block's instructions and latency.
         const double pyy = Fy * ny, pzz = Fz * nz, pyz = 0.5 * (Fy * nz + Fz * ny);
-        s_yy[i] -= li * pyy;
-        s_zz[i] -= li * pzz;
-        s_yz[i] -= li * pyz;
-        s_yy[j] -= lj * pyy;
-        s_zz[j] -= lj * pzz;
-        s_yz[j] -= lj * pyz;
+        s_yy[i] = std::fma(-li, pyy, s_yy[i]);
+        s_zz[i] = std::fma(-li, pzz, s_zz[i]);
+        s_yz[i] = std::fma(-li, pyz, s_yz[i]);
+        s_yy[j] = std::fma(-lj, pyy, s_yy[j]);
+        s_zz[j] = std::fma(-lj, pzz, s_zz[j]);
+        s_yz[j] = std::fma(-lj, pyz, s_yz[j]);
       }
       ++active;
       if (overlap > max_overlap * two_rmin * kBelowOne) {
@@ -680,7 +682,7 @@ void CargoModel::allocate_stress() {
 }
 
 template <bool kRolling, bool kStress>
-void CargoModel::stage_wall_contacts() {
+HOLDWATCH_FMA_CLONES void CargoModel::stage_wall_contacts() {
   const ContactDef& cd = scene_.contact;
   const double beta_n2 = 2.0 * cd.damping_normal, beta_s2 = 2.0 * cd.damping_shear;
   const bool no_tension = cd.dashpot_mode & 1;
@@ -757,9 +759,10 @@ void CargoModel::stage_wall_contacts() {
       wall_fz -= Fz;
       wall_m += qy * (-Fz) - qz * (-Fy) - mr;
       if constexpr (kStress) {
-        p_.stress_yy[i] -= li * (Fy * ny);
-        p_.stress_zz[i] -= li * (Fz * nz);
-        p_.stress_yz[i] -= li * (0.5 * (Fy * nz + Fz * ny));
+        // As in the pair stage: fused multiply-adds.
+        p_.stress_yy[i] = std::fma(-li, Fy * ny, p_.stress_yy[i]);
+        p_.stress_zz[i] = std::fma(-li, Fz * nz, p_.stress_zz[i]);
+        p_.stress_yz[i] = std::fma(-li, 0.5 * (Fy * nz + Fz * ny), p_.stress_yz[i]);
       }
       ++active;
       const double rel = overlap / (2.0 * ri);

@@ -19,3 +19,15 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/liquefaction/cargo_lique
 # The pair-constant refresh (cargo_model.cpp) vectorises its square root likewise.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dem/cargo_model.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+
+# The same sources with only the baseline versions of the CPU-specific loops
+# (HOLDWATCH_BASELINE_ONLY, common/vector_clones.hpp), for the test that both builds give the
+# same bits (tests/sim_core/cpu_versions/). Built with the tests only.
+if(HOLDWATCH_BUILD_TESTS)
+  add_library(holdwatch_sim_core_baseline STATIC EXCLUDE_FROM_ALL ${SIM_CORE_SOURCES})
+  target_include_directories(holdwatch_sim_core_baseline PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(holdwatch_sim_core_baseline PUBLIC Eigen3::Eigen)
+  target_compile_definitions(holdwatch_sim_core_baseline PUBLIC HOLDWATCH_BASELINE_ONLY)
+  holdwatch_project_target(holdwatch_sim_core_baseline)
+  target_compile_options(holdwatch_sim_core_baseline PRIVATE -ffp-contract=off)
+endif()

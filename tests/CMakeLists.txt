@@ -28,6 +28,17 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/CMakeLists.txt)
 endif()
 add_subdirectory(fuzz)  # the fuzz targets' corpora replayed (libFuzzer runs: HOLDWATCH_FUZZ)
 
+# sim_core's CPU-specific loop versions (AVX2, AVX-512, x86-64-v3) give the baseline's bits.
+foreach(variant IN ITEMS "" _baseline)
+  add_executable(sim_core_checksum${variant} sim_core/cpu_versions/checksum_main.cpp)
+  target_link_libraries(sim_core_checksum${variant} PRIVATE holdwatch_sim_core${variant})
+  holdwatch_project_target(sim_core_checksum${variant})
+endforeach()
+add_test(NAME sim_core_cpu_versions_give_the_same_bits
+         COMMAND ${CMAKE_COMMAND} -DA=$<TARGET_FILE:sim_core_checksum>
+                 -DB=$<TARGET_FILE:sim_core_checksum_baseline>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/sim_core/cpu_versions/compare_outputs.cmake)
+
 # The physics core stays free of middleware and YAML headers.
 add_test(NAME sim_core_has_no_middleware_includes
          COMMAND ${CMAKE_COMMAND} -DSIM_CORE_DIR=${PROJECT_SOURCE_DIR}/sim_core

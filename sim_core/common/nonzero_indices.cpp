@@ -1,6 +1,7 @@
 #include "sim_core/common/nonzero_indices.hpp"
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(HOLDWATCH_BASELINE_ONLY)  // as sim_core/common/vector_clones.hpp
 #define HOLDWATCH_NONZERO_INDICES_AVX512 1
 #include <immintrin.h>
 #endif

@@ -6,9 +6,13 @@
 // FMA, every x86 CPU since about 2013), where a fused multiply-add is one instruction; the
 // baseline version calls the C library's fma. std::fma rounds once, exactly, on every CPU, so
 // both versions give the same bits (elsewhere FMA hardware is the baseline, or the library's).
+//
+// HOLDWATCH_BASELINE_ONLY (a compile definition) builds the baseline versions alone: the test
+// sim_core_cpu_versions_give_the_same_bits compares such a build with the normal one.
 #pragma once
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(HOLDWATCH_BASELINE_ONLY)
 #define HOLDWATCH_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #define HOLDWATCH_FMA_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else

@@ -135,8 +135,10 @@ HOLDWATCH_VECTOR_CLONES __attribute__((noinline)) void update_pass(
   const double bulk_scale = c.bulk_scale;
   const double inv_shear_scale = 1.0 / c.shear_scale, inv_bulk_scale = 1.0 / c.bulk_scale;
   const double s_sat = c.s_sat, saturation_step = c.saturation_step;
-  // Conditions are 1/0 doubles combined by products and maxima, and every branch's value is
-  // computed and selected: one vector type and no control flow in the loop.
+  // Every branch's value is computed and selected: no control flow in the loop. Conditions are
+  // combined with the non-short-circuit & and | (mask operations) where GCC still vectorises
+  // the loop that way, and as 1/0 doubles (products and maxima) where it does not: a condition
+  // kept in a named bool and used in a select of doubles (saturated, dilates) stops it.
   const auto flag = [](bool b) { return b ? 1.0 : 0.0; };
   for (std::size_t i = 0; i < n; ++i) {
     const FilteredStress f = filter_stress<kCohesion>(i, weight, area_factor, min_p, shift, radius,
@@ -149,15 +151,15 @@ HOLDWATCH_VECTOR_CLONES __attribute__((noinline)) void update_pass(
     const double ey = f.eta_y, m = mob[i], dir = direction[i], pe = f.p_eff;
     const double sat = sat_in[i], e = e_in[i], u = u_in[i];
     const double liquefied_before = flag(liquefied_at[i] >= 0.0);
-    const double on_peak = flag(ey >= peak_test);
-    const double moves = std::max(std::max(flag(ey > m), on_peak), flag(ey < m - tolerance));
-    const double steady = on_peak * flag(m >= sin_peak) * flag(dir == 1.0);
+    const bool on_peak = ey >= peak_test;
+    const bool moves = (ey > m) | on_peak | (ey < m - tolerance);
+    const bool steady = on_peak & (m >= sin_peak) & (dir == 1.0);
     // G = shear_scale root and K_B = bulk_scale root: one reciprocal of root serves both.
     const bool floored = pe >= min_p;
     const double root = std::sqrt((floored ? pe : min_p) * inv_p_a);
     const double inv_root = root * (floored ? p_a * f.inv_p : p_a_over_min_p);
     const double strain = f.path * inv_root * inv_shear_scale;
-    const double flow = steady != 0.0 ? strain : 0.0;
+    const double flow = steady ? strain : 0.0;
     const double dilation = dilatancy * flow;
     plastic_shear[i] += flow;
     plastic_volumetric[i] -= dilation;
@@ -168,22 +170,20 @@ HOLDWATCH_VECTOR_CLONES __attribute__((noinline)) void update_pass(
     const double k = bulk_scale * root;
     const double headroom = u - kCavitationExcessPressure;
     const double beyond = dilation - headroom * inv_root * inv_bulk_scale;
-    const double saturated = flag(sat >= s_sat);
-    const double dilates = flag(dilation > 0.0);
-    const double absorbed = saturated * flag(k * dilation <= headroom);
-    const double remaining = saturated != 0.0 ? beyond : dilation;
-    const double opens = dilates * (1.0 - absorbed) * flag(remaining > 0.0);
+    const bool absorbed = (sat >= s_sat) & (k * dilation <= headroom);
+    const double remaining = sat >= s_sat ? beyond : dilation;
+    const bool opens = (dilation > 0.0) & !absorbed & (remaining > 0.0);
     const double e_new = e + (1.0 + e) * remaining;
     const double sat_opened = sat * (e / e_new);
-    const double sat_new = opens != 0.0 ? sat_opened : sat;
+    const double sat_new = opens ? sat_opened : sat;
     sat_out[i] = sat_new;
-    e_out[i] = opens != 0.0 ? e_new : e;
+    e_out[i] = opens ? e_new : e;
     const double u_absorbed = u - k * dilation;
-    const double u_kept = opens != 0.0 ? 0.0 : u;
-    u_out[i] = dilates * absorbed != 0.0 ? u_absorbed : u_kept;
+    const double u_kept = opens ? 0.0 : u;
+    u_out[i] = ((dilation > 0.0) & absorbed) ? u_absorbed : u_kept;
     const double first_saturation = flag(sat_new >= s_sat) * (1.0 - liquefied_before);
     const double friction_due = flag(std::fabs(sat_new - friction_saturation[i]) > saturation_step);
-    attention[i] = moves * std::max(1.0 - steady, std::max(first_saturation, friction_due));
+    attention[i] = moves ? std::max(flag(!steady), std::max(first_saturation, friction_due)) : 0.0;
   }
 }
 

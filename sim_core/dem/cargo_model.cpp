@@ -509,8 +509,9 @@ HOLDWATCH_FMA_CLONES void CargoModel::stage_pair_contacts() {
   double* __restrict s_yy = kStress ? p_.stress_yy.data() : nullptr;
   double* __restrict s_zz = kStress ? p_.stress_zz.data() : nullptr;
   double* __restrict s_yz = kStress ? p_.stress_yz.data() : nullptr;
-  // Stress steps: disk i's sums stay in registers over its list, disk j's are added in place
-  // like its force (a separate store-and-gather pass over the entries cost more).
+  // Stress steps: both disks' sums are added in place, like disk j's force (locals for disk i's
+  // sums spill in this register-starved loop, and a separate store-and-gather pass over the
+  // entries cost more: docs/performance.md).
   if constexpr (kStress) {
     std::fill(s_yy, s_yy + n, 0.0);
     std::fill(s_zz, s_zz + n, 0.0);

@@ -19,7 +19,6 @@ used for tuning; a gap between the two is over-fitting). A CSV with no data rows
 that say so. Exits 0, or 1 with a message naming the file and the problem when a CSV is missing
 or malformed; nothing is drawn then. Needs matplotlib (Debian's python3-matplotlib).
 """
-import csv
 import math
 import os
 import sys
@@ -31,6 +30,8 @@ import matplotlib.pyplot as plt  # noqa: E402 (the backend is chosen first)
 import numpy  # noqa: E402 (a dependency of matplotlib)
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
+from report_csv import (PRIORITIES, PRIORITY_COLOURS, InputError, by_unique_key,  # noqa: E402
+                        choice, count, flag, fraction, name, number, optional, read_csv)
 
 SETS = ("verification", "calibration")
 SET_LABELS = {"verification": "verification (the set that counts)",
@@ -44,10 +45,7 @@ BAND_LABELS = {"wmo0-4": "WMO 0-4\nHs < 2.5 m", "wmo5": "WMO 5\nHs 2.5-4 m",
                "wmo6": "WMO 6\nHs 4-6 m", "wmo7": "WMO 7\nHs 6-9 m",
                "wmo8+": "WMO 8+\nHs ≥ 9 m", "all": "all\nsea states"}
 
-# Alert priorities in rising order, in the bridge colours of IEC 62923 (caution yellow, warning
-# orange, alarm red); the score of each is false_<priority>s_per_100h.
-PRIORITIES = ("caution", "warning", "alarm")
-PRIORITY_COLOURS = {"caution": "gold", "warning": "darkorange", "alarm": "red"}
+# The score of each alert priority (report_csv.PRIORITIES) is false_<priority>s_per_100h.
 SCORES_NEEDED = ("voyage_hours", "runs") + tuple(f"false_{p}s_per_100h" for p in PRIORITIES)
 
 RELIABILITY_EVENTS = {"liquefy": "a hold liquefies within the forecast horizon",
@@ -59,119 +57,11 @@ PERCENTILE_STYLES = {5: "--", 50: "-", 95: ":"}
 DPI = 110
 
 
-class InputError(Exception):
-    """A CSV that is missing or malformed; the message names the file and the problem."""
-
-
-# Parsers of one field's text: each returns the value or raises ValueError saying what is wrong.
-def choice(*allowed):
-    def parse(text):
-        if text not in allowed:
-            raise ValueError(f"{text!r} is not one of {', '.join(allowed)}")
-        return text
-    return parse
-
-
-def name(text):
-    if not text:
-        raise ValueError("is empty")
-    return text
-
-
-def count(text):
-    try:
-        value = int(text)
-    except ValueError:
-        raise ValueError(f"{text!r} is not a whole number") from None
-    if value < 0:
-        raise ValueError(f"{value} is negative")
-    return value
-
-
-def number(text):
-    try:
-        value = float(text)
-    except ValueError:
-        raise ValueError(f"{text!r} is not a number") from None
-    if not math.isfinite(value):
-        raise ValueError(f"{text!r} is not finite (an undefined value is an empty field)")
-    return value
-
-
-def fraction(text):
-    value = number(text)
-    if not 0 <= value <= 1:
-        raise ValueError(f"{value} is outside 0..1")
-    return value
-
-
 def bin_index(text):
     value = count(text)
     if value > 9:
         raise ValueError(f"{value} is not a bin 0..9")
     return value
-
-
-def flag(text):
-    if text not in ("0", "1"):
-        raise ValueError(f"{text!r} is not 0 or 1")
-    return text == "1"
-
-
-def optional(parse):
-    return lambda text: None if text == "" else parse(text)
-
-
-def read_csv(path, columns):
-    """The data rows of `path` as dicts of parsed values plus "line" (its line number).
-    `columns`: column name -> parser; the header must name each (in any order)."""
-    try:
-        with open(path, newline="", encoding="utf-8") as f:
-            reader = csv.reader(f)
-            try:
-                header = next(reader, None)
-                if header is None:
-                    raise InputError(f"{path}: empty file, no header row")
-                absent = [c for c in columns if c not in header]
-                if absent:
-                    raise InputError(f"{path}: the header lacks column(s) {', '.join(absent)} "
-                                     f"(header: {','.join(header)})")
-                rows = []
-                for fields in reader:
-                    if not fields:
-                        continue  # a blank line
-                    if len(fields) != len(header):
-                        raise InputError(f"{path}: line {reader.line_num}: {len(fields)} fields, "
-                                         f"the header has {len(header)}")
-                    row = {"line": reader.line_num}
-                    for column, parse in columns.items():
-                        try:
-                            row[column] = parse(fields[header.index(column)])
-                        except ValueError as e:
-                            raise InputError(f"{path}: line {reader.line_num}: "
-                                             f"column {column}: {e}") from None
-                    rows.append(row)
-                return rows
-            except csv.Error as e:
-                raise InputError(f"{path}: line {reader.line_num}: {e}") from None
-            except UnicodeDecodeError as e:
-                raise InputError(f"{path}: not UTF-8 text: {e}") from None
-    except FileNotFoundError:
-        raise InputError(f"{path}: missing") from None
-    except OSError as e:
-        raise InputError(f"{path}: cannot be read: {e.strerror}") from None
-
-
-def by_unique_key(path, rows, key_columns):
-    """{key tuple: row}; a key that appears twice is refused."""
-    out = {}
-    for row in rows:
-        key = tuple(row[c] for c in key_columns)
-        if key in out:
-            raise InputError(f"{path}: line {row['line']}: {'/'.join(map(str, key))} again "
-                             f"(first on line {out[key]['line']})")
-        out[key] = row
-    return out
 
 
 def load_scores(path):

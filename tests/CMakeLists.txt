@@ -50,6 +50,9 @@ set_tests_properties(sweep_slurm PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77 RUN
 # The sweep report's pictures from synthetic report CSVs (Debian's matplotlib).
 add_test(NAME sweep_plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/sweep_plots_test.sh
          ${PROJECT_SOURCE_DIR}/analysis/sweep_plots.py)
+# The voyage / replay / sweep-run picture from a hand-written run directory (a few seconds).
+add_test(NAME voyage_picture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/voyage_picture_test.sh
+         ${PROJECT_SOURCE_DIR}/analysis/voyage_picture.py)
 
 # The CI skill gate: launch_configs/matrices/gate.yaml through `holdwatch sweep run` (about 6
 # minutes on 2 cores, alone); exit 3 when a score falls past the matrix's limits. Not under the

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #ifdef HOLDWATCH_HAVE_BAG
+#include "analysis/voyage_picture.hpp"
 #include "cli/replay_report.hpp"
 #include "nodes/bag/bag_reader.hpp"
 #include "nodes/bag/record.hpp"
@@ -234,6 +235,9 @@ int replay_command(const Args& args) {
     files.add(csv, replayTimeseriesCsv(r));
     files.add(warnings_csv, replayWarningsCsv(r));
     files.add(report, replayReportText(r, info));
+    for (const auto& [name, text] : replayPictureCsvs(r)) {
+      if (name != "warnings.csv") files.add((fs::path(p.out) / name).string(), text);  // written above
+    }
     out_bag.close();
     files.commit();
 
@@ -256,13 +260,12 @@ int replay_command(const Args& args) {
     }
     if (p.plot) {
       const std::string partial = nb::partialPath(png);
-      const bool drawn = plotReplay(r, csv, partial, "holdwatch replay: " + rs.scene.name);
-      // The gnuplot script and its log name the partial file: of no use once it is renamed.
-      nb::removeQuietly(partial + ".gp");
-      nb::removeQuietly(partial + ".gp.log");
+      std::string log;
+      const bool drawn = analysis::draw_pictures({p.out}, fs::path(partial).filename().string(),
+                                                 "holdwatch replay: " + rs.scene.name, &log);
       if (!drawn) {
         nb::removeQuietly(partial);
-        std::cerr << "holdwatch replay: the plot could not be drawn (the other outputs are complete)\n";
+        std::cerr << log << "holdwatch replay: the picture could not be drawn (the other outputs are complete)\n";
         return 1;
       }
       nb::commitFile(partial, png);

@@ -18,7 +18,8 @@ void usage(std::ostream& out) {
          "        DIR/timeseries.csv, DIR/plot.png and DIR/snapshots/\n"
          "  validate <scene.yaml> [--set key.path=value]...         check a scene without running\n"
          "  voyage [scene.yaml] [--out DIR] [--duration S] [--rate R] simulated voyage with the predictor\n"
-         "        in-process: warnings as they come, then a report (default scene S1)\n"
+         "        in-process: warnings as they come, then a report: DIR/truth.csv, nowcast.csv,\n"
+         "        forecast.csv, warnings.csv and voyage.png (default scene S1)\n"
          "  report v1|v2|v3|v6 [--out DIR] [--duration S]           validation reports (CSV + plot)\n"
          "  report s1 [--out DIR] [--jobs N]                        predictor acceptance on the simulator's\n"
          "        truth: `sweep run launch_configs/matrices/s1.yaml` (calm/dry, wet hold 3, heel;\n"
@@ -38,7 +39,7 @@ void usage(std::ostream& out) {
          "        the same scene records to the same bytes (--keep-wall-times: keep the wall times)\n"
          "  replay <bag|lcmlog> --out DIR [--scene FILE] [--set k=v]... [--rate R] [--topic-map FROM=TO]...\n"
          "        the predictor over a recording, deterministic: DIR/predictor.bag, replay.csv,\n"
-         "        warnings.csv, report.txt, replay.png\n"
+         "        warnings.csv, report.txt, truth.csv, nowcast.csv, forecast.csv, replay.png\n"
          "  voyage and replay run the bridge in-process with --bridge ADDR:PORT (IEC 61162-450\n"
          "        datagrams there) [--bridge-listen [ADDR:]PORT (ACN/HRM in)] [--bridge-alr]\n"
          "        [--bridge-signalk HOST:PORT] [--bridge-alc-period S] [--bridge-hbt-period S]\n";

@@ -6,7 +6,7 @@
 #include <map>
 #include <sstream>
 
-#include "cli/plot.hpp"
+#include "analysis/voyage_picture.hpp"
 #include "nodes/voyage.hpp"
 
 namespace holdwatch::cli {
@@ -30,15 +30,6 @@ std::string sec(double v) {
   return buf;
 }
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 bool active(nm::AlertState s) {
   return s == nm::AlertState::kActiveUnacknowledged || s == nm::AlertState::kActiveAcknowledged ||
          s == nm::AlertState::kActiveSilenced;
@@ -46,16 +37,9 @@ bool active(nm::AlertState s) {
 
 }  // namespace
 
-const char* priorityName(int p) {
-  static const char* names[] = {"none", "caution", "warning", "alarm"};
-  return p >= 0 && p <= 3 ? names[p] : "?";
-}
+const char* priorityName(int p) { return analysis::alert_priority_name(p); }
 
-const char* stateName(int s) {
-  static const char* names[] = {"normal", "active-unacknowledged", "active-acknowledged",
-                                "rectified-unacknowledged", "active-silenced"};
-  return s >= 0 && s <= 4 ? names[s] : "?";
-}
+const char* stateName(int s) { return analysis::alert_state_name(s); }
 
 nm::TimeNs replayOrigin(const nb::ReplayResult& r) {
   return r.first_time_ns / 1000000000 * 1000000000;
@@ -115,18 +99,11 @@ std::string replayTimeseriesCsv(const nb::ReplayResult& r) {
 }
 
 std::string replayWarningsCsv(const nb::ReplayResult& r) {
-  const nm::TimeNs origin = replayOrigin(r);
-  std::ostringstream out;
-  out << "t_s,priority,state,alert_id,instance,revision,escalation_count,time_to_breach_s,"
-         "source_quantity,value,threshold,text,cause\n";
-  for (const auto& w : r.warnings) {
-    out << num(nm::toSeconds(w.header.stamp_ns - origin)) << "," << priorityName(static_cast<int>(w.priority))
-        << "," << stateName(static_cast<int>(w.state)) << "," << w.alert_id << "," << w.instance << ","
-        << w.revision << "," << w.escalation_count << "," << num(w.time_to_breach_s) << ","
-        << quoted(w.source_quantity) << "," << num(w.value) << "," << num(w.threshold) << ","
-        << quoted(w.text) << "," << quoted(w.cause) << "\n";
-  }
-  return out.str();
+  return analysis::warnings_csv(r.warnings, replayOrigin(r));
+}
+
+std::vector<std::pair<std::string, std::string>> replayPictureCsvs(const nb::ReplayResult& r) {
+  return analysis::picture_csvs({r.holds, r.states, r.forecasts, r.warnings, r.truth, replayOrigin(r)});
 }
 
 std::string replayReportText(const nb::ReplayResult& r, const ReplayReportInfo& info) {
@@ -181,26 +158,6 @@ std::string replayReportText(const nb::ReplayResult& r, const ReplayReportInfo& 
     out << "\nlast diagnostics: " << r.diagnostics.back().status[0].message << "\n";
   }
   return out.str();
-}
-
-bool plotReplay(const nb::ReplayResult& r, const std::string& csv, const std::string& png, const std::string& title) {
-  std::vector<PlotPanel> panels;
-  PlotPanel lf{"liquefied fraction: predictor vs truth", "liquefied fraction [-]", {}};
-  PlotPanel moment{"cargo heeling moment: predictor vs truth", "moment [N m]", {}};
-  for (int k : r.holds) {
-    const std::string h = "hold" + std::to_string(k) + "_";
-    lf.columns.push_back(h + "liquefied_fraction");
-    moment.columns.push_back(h + "cargo_moment_nm");
-    if (!r.truth.empty()) {
-      lf.columns.push_back(h + "liquefied_fraction_truth");
-      moment.columns.push_back(h + "cargo_moment_nm_truth");
-    }
-  }
-  panels.push_back(lf);
-  panels.push_back(moment);
-  if (!r.truth.empty()) panels.push_back({"heel and roll (truth)", "angle [rad]", {"heel_rad_truth", "roll_rad_truth"}});
-  panels.push_back({"warnings: highest active priority (1 caution, 2 warning, 3 alarm)", "priority", {"warning_priority"}});
-  return plot_csv_panels(csv, png, title, panels);
 }
 
 }  // namespace holdwatch::cli

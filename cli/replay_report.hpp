@@ -1,10 +1,13 @@
 // The files `holdwatch replay` writes from a ReplayResult: a time series CSV (predictor nowcast
 // and truth per monitored hold, truth heel/roll, highest active warning priority), a warnings
-// CSV, a text report and a plot. Everything but the plot is a function of the result alone (no
+// CSV, a text report and the CSV files of the picture (analysis/voyage_picture.hpp, drawn by
+// analysis/voyage_picture.py). Everything but the picture is a function of the result alone (no
 // wall times), so two replays of one bag give byte-identical files.
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "nodes/bag/replay.hpp"
 
@@ -28,9 +31,9 @@ std::string replayTimeseriesCsv(const nodes::bag::ReplayResult& r);
 // escalation_count, time_to_breach_s, source_quantity, value, threshold, text, cause.
 std::string replayWarningsCsv(const nodes::bag::ReplayResult& r);
 std::string replayReportText(const nodes::bag::ReplayResult& r, const ReplayReportInfo& info);
-// Draws `png` from the time series CSV at `csv`; false (and why on stderr) when gnuplot fails.
-bool plotReplay(const nodes::bag::ReplayResult& r, const std::string& csv, const std::string& png,
-                const std::string& title);
+// The picture's CSV files (analysis/voyage_picture.hpp: truth.csv, nowcast.csv, forecast.csv and
+// warnings.csv, the same text as replayWarningsCsv), times from replayOrigin.
+std::vector<std::pair<std::string, std::string>> replayPictureCsvs(const nodes::bag::ReplayResult& r);
 
 // The origin the CSV times count from [ns].
 nodes::msg::TimeNs replayOrigin(const nodes::bag::ReplayResult& r);

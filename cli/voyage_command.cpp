@@ -9,7 +9,9 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <stdexcept>
 
+#include "analysis/voyage_picture.hpp"
 #include "cli/commands.hpp"
 #include "cli/error_report.hpp"
 #include "nodes/bridge/bridge_options.hpp"
@@ -22,73 +24,23 @@ namespace {
 namespace fs = std::filesystem;
 using nodes::msg::toSeconds;
 
+// The run's CSV files and voyage.png (analysis/voyage_picture.hpp: the layout replay and the
+// sweep write too).
 void write_report(const fs::path& dir, const nodes::VoyageResult& r, const scene::Scene& s) {
-  {
-    std::ofstream f(dir / "truth.csv");
-    f << "t_s,roll_rad,heel_rad";
-    const std::size_t holds = r.truth.empty() ? 0 : r.truth.front().holds.size();
-    for (std::size_t k = 0; k < holds; ++k) f << ",hold" << k + 1 << "_liquefied_fraction";
-    f << "\n";
-    for (const auto& t : r.truth) {
-      f << toSeconds(t.header.stamp_ns) << "," << t.roll_rad << "," << t.heel_rad;
-      for (const auto& h : t.holds) f << "," << h.liquefied_fraction;
-      f << "\n";
-    }
+  std::vector<int> monitored;
+  if (s.predictor) {
+    for (const auto& h : s.predictor->holds) monitored.push_back(h.hold);
   }
-  {
-    std::ofstream f(dir / "nowcast.csv");
-    f << "t_s,hold,liquefied_fraction,mean_saturation,cog_shift_y_m,cargo_moment_nm\n";
-    for (const auto& hold : r.states) {
-      for (const auto& st : hold) {
-        f << toSeconds(st.header.stamp_ns) << "," << st.hold_index << "," << st.liquefied_fraction << ","
-          << st.mean_saturation << "," << st.cog_shift_y_m << "," << st.cargo_moment_nm << "\n";
-      }
-      f << "\n\n";  // one gnuplot data block per hold
-    }
+  for (const auto& [name, text] :
+       analysis::picture_csvs({monitored, r.states, r.forecasts, r.warnings, r.truth, 0})) {
+    std::ofstream f(dir / name);
+    f << text;
+    if (!f) throw std::runtime_error((dir / name).string() + ": cannot write");
   }
-  {
-    std::ofstream f(dir / "forecast.csv");
-    f << "start_s,t_s,liquefied_p10,liquefied_p50,liquefied_p90,heel_p50_rad\n";
-    for (const auto& fc : r.forecasts) {
-      const double t0 = toSeconds(fc.header.stamp_ns);
-      for (std::size_t k = 0; k < fc.times_s.size(); ++k) {
-        f << t0 << "," << t0 + fc.times_s[k] << "," << fc.liquefied_fraction_p10[k] << "," << fc.liquefied_fraction_p50[k]
-          << "," << fc.liquefied_fraction_p90[k] << "," << fc.heel_angle_rad_p50[k] << "\n";
-      }
-      f << "\n";
-    }
+  std::string log;
+  if (!analysis::draw_pictures({dir.string()}, "voyage.png", s.name, &log)) {
+    std::cerr << "warning: voyage.png could not be drawn (the CSV files are complete): " << log;
   }
-  {
-    std::ofstream f(dir / "warnings.csv");
-    f << "t_s,priority,state,alert_id,instance,revision,text,cause\n";
-    for (const auto& w : r.warnings) {
-      f << toSeconds(w.header.stamp_ns) << "," << static_cast<int>(w.priority) << "," << static_cast<int>(w.state) << ","
-        << w.alert_id << "," << w.instance << "," << w.revision << ",\"" << w.text << "\",\"" << w.cause << "\"\n";
-    }
-  }
-  const fs::path gp = dir / "voyage.gp";
-  std::ofstream g(gp);
-  g << "set datafile separator ','\nset terminal png size 1100,900\nset output '" << (dir / "voyage.png").string()
-    << "'\nset termoption noenhanced\nset grid\nset key outside right\nset multiplot layout 3,1 title '"
-    << s.name << ": truth, nowcast, forecast and warnings'\n"
-    << "set title 'liquefied fraction'\nset ylabel '-'\nset yrange [0:1.05]\nplot ";
-  const std::size_t holds = r.truth.empty() ? 0 : r.truth.front().holds.size();
-  for (std::size_t k = 0; k < holds; ++k) {
-    g << (k ? ", " : "") << "'" << (dir / "truth.csv").string() << "' using 1:" << 4 + k << " with lines dt 2 title 'truth hold "
-      << k + 1 << "'";
-  }
-  for (std::size_t h = 0; h < r.states.size(); ++h) {
-    const int hold = r.states[h].empty() ? 0 : r.states[h].front().hold_index;
-    g << ", '" << (dir / "nowcast.csv").string() << "' index " << h << " using 1:3 with lines lw 2 title 'nowcast hold " << hold << "'";
-  }
-  g << ", '" << (dir / "forecast.csv").string() << "' using 2:4 with points pt 7 ps 0.4 title 'forecast p50 (worst hold)'\n";
-  g << "set title 'roll and heel (truth)'\nset ylabel 'deg'\nset yrange [*:*]\nplot '" << (dir / "truth.csv").string()
-    << "' using 1:($2*57.2958) with lines title 'roll', '' using 1:($3*57.2958) with lines lw 2 title 'mean heel'\n";
-  g << "set title 'warnings (1 caution, 2 warning, 3 alarm; state 0 normal)'\nset ylabel 'priority'\nset yrange [0:3.5]\n"
-    << "plot '" << (dir / "warnings.csv").string() << "' using 1:($3>0?$2:0) with impulses lw 2 title 'published'\n";
-  g << "unset multiplot\n";
-  g.close();
-  if (std::system(("gnuplot '" + gp.string() + "' 2>/dev/null").c_str()) != 0) std::cerr << "warning: gnuplot failed\n";
 }
 
 }  // namespace

@@ -127,7 +127,8 @@ TEST_F(Replay, TheCommandWritesItsFilesWholeAndTheSameEveryRun) {
   const std::string out1 = dir_->path() + "/out1", out2 = dir_->path() + "/out2";
   ASSERT_EQ(cli::replay_command({bag_, "--out", out1, "--quiet"}), 0);
   ASSERT_EQ(cli::replay_command({bag_, "--out", out2, "--quiet", "--rate", "500"}), 0);
-  for (const char* f : {"predictor.bag", "replay.csv", "warnings.csv", "report.txt"}) {
+  for (const char* f : {"predictor.bag", "replay.csv", "warnings.csv", "report.txt", "truth.csv",
+                        "nowcast.csv", "forecast.csv"}) {
     EXPECT_EQ(fileBytes(out1 + "/" + f), fileBytes(out2 + "/" + f)) << f;
   }
   EXPECT_TRUE(fs::exists(out1 + "/replay.png"));

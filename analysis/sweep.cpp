@@ -17,6 +17,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "analysis/voyage_picture.hpp"
+
 namespace holdwatch::analysis {
 namespace {
 
@@ -266,8 +268,12 @@ int execute_runs(const SweepPlan& plan, const std::vector<std::size_t>& runs, in
     for (std::size_t k = next++; k < indices.size(); k = next++) {
       const RunSpec& spec = plan.runs[indices[k]];
       std::string series;
-      const RunRecord r = run_and_record(spec, plan.latency_and_gate, commit, &series);
-      if (!series.empty()) write_file_atomic(fs::path(plan.dir) / "runs" / spec.id / "series.csv", series);
+      std::vector<std::pair<std::string, std::string>> picture;
+      const RunRecord r = run_and_record(spec, plan.latency_and_gate, commit, &series, &picture);
+      const fs::path run_dir = fs::path(plan.dir) / "runs" / spec.id;
+      if (!series.empty()) write_file_atomic(run_dir / "series.csv", series);
+      // The picture's files cost milliseconds; the picture itself is drawn by the report.
+      for (const auto& [name, text] : picture) write_file_atomic(run_dir / name, text);
       write_file_atomic(result_path(plan, spec), to_json(r));
       if (!r.ok) ++failed;
       const int n = ++done;
@@ -329,7 +335,7 @@ std::vector<GateResult> check_gate(const MatrixDef& m, const SweepScores& s) {
 
 }  // namespace
 
-int write_report(const SweepPlan& plan, bool quiet) {
+int write_report(const SweepPlan& plan, bool quiet, RunPictures pictures) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<RunRecord> records;
   std::vector<std::string> missing, unreadable;
@@ -528,6 +534,38 @@ int write_report(const SweepPlan& plan, bool quiet) {
   }
   const fs::path timing = fs::path(plan.dir) / "timing.txt";
   if (fs::exists(timing)) sum << read_file(timing);
+
+  // Per-run pictures: the runs a fleet manager looks at (false alerts, missed events), a few, in
+  // one Python process, so that the CI's sweep costs a second or two more; all of them on request.
+  std::vector<std::string> picture_dirs;
+  std::size_t flagged = 0;
+  std::ostringstream drawn;
+  for (const RunRecord& r : records) {
+    const std::vector<std::string> findings = run_findings(r);
+    if (!findings.empty()) ++flagged;
+    const bool wanted =
+        pictures == RunPictures::kAll ? r.ok : pictures == RunPictures::kFlagged && !findings.empty();
+    const fs::path run_dir = fs::path(plan.dir) / "runs" / r.id;
+    if (!wanted || !fs::exists(run_dir / "warnings.csv")) continue;
+    if (pictures == RunPictures::kFlagged && picture_dirs.size() >= kMaxFlaggedPictures) continue;
+    picture_dirs.push_back(run_dir.string());
+    drawn << "  runs/" << r.id << "/voyage.png";
+    for (std::size_t i = 0; i < findings.size(); ++i) drawn << (i ? ", " : ": ") << findings[i];
+    drawn << "\n";
+  }
+  if (pictures != RunPictures::kNone) {
+    sum << "\nRun pictures (" << picture_dirs.size() << " drawn; " << flagged
+        << " runs with a false alert or a missed event"
+        << (pictures == RunPictures::kFlagged && flagged > picture_dirs.size()
+                ? ", the first " + std::to_string(kMaxFlaggedPictures) + " drawn; --run-pictures all: every run"
+                : "")
+        << "):\n"
+        << drawn.str();
+  }
+  std::string picture_log;
+  if (!draw_pictures(picture_dirs, "voyage.png", "", &picture_log)) {
+    sum << "  the run pictures failed: " << picture_log;
+  }
   write_file_atomic(dir / "summary.txt", sum.str());
 
   // Pictures (matplotlib; Debian's python3, not the one on PATH).
@@ -629,6 +667,9 @@ const char* kUsage =
     "        [--tasks N] [--sbatch-arg ARG]...        a Slurm job array, then a report job (afterok)\n"
     "  sweep task DIR --batch K --index I            one array task (what sweep slurm submits)\n"
     "  sweep report DIR [--quiet]                    scores into DIR/report/ (exit 3: gate failed)\n"
+    "        [--run-pictures flagged|all|none]       DIR/runs/<id>/voyage.png of the runs with a\n"
+    "                                                false alert or a missed event (default, at most\n"
+    "                                                12), of every run, of none (also for sweep run)\n"
     "  sweep status DIR                              how many runs have a result, failed, are missing\n"
     "  sweep resume DIR [--jobs N | --slurm [slurm options]]  re-run what is missing or failed\n"
     "example: holdwatch sweep run launch_configs/matrices/gate.yaml --out reports/gate --jobs 2\n";
@@ -638,6 +679,7 @@ struct Parsed {
   std::string out;
   int jobs = 2;
   bool quiet = false, slurm = false;
+  RunPictures run_pictures = RunPictures::kFlagged;
   int batch = 0, index = -1;
   SlurmOptions slurm_options;
 };
@@ -665,6 +707,13 @@ Parsed parse(const std::vector<std::string>& args) {
     if (a == "--out") p.out = value(i);
     else if (a == "--jobs") p.jobs = integer(i, 1);
     else if (a == "--quiet") p.quiet = true;
+    else if (a == "--run-pictures") {
+      const std::string& v = value(i);
+      if (v == "flagged") p.run_pictures = RunPictures::kFlagged;
+      else if (v == "all") p.run_pictures = RunPictures::kAll;
+      else if (v == "none") p.run_pictures = RunPictures::kNone;
+      else throw std::invalid_argument("--run-pictures must be flagged, all or none");
+    }
     else if (a == "--slurm") p.slurm = true;
     else if (a == "--batch") p.batch = integer(i, 0);
     else if (a == "--index") p.index = integer(i, 0);
@@ -697,14 +746,15 @@ void write_timing(const SweepPlan& plan, double wall_s, int jobs, std::size_t ru
   std::ofstream(fs::path(plan.dir) / "timing.txt") << buf;
 }
 
-int run_local(SweepPlan& plan, const std::vector<std::size_t>& indices, int jobs, bool quiet) {
+int run_local(SweepPlan& plan, const std::vector<std::size_t>& indices, int jobs, bool quiet,
+              RunPictures pictures) {
   const auto t0 = std::chrono::steady_clock::now();
   const int used = std::max(1, std::min<int>(jobs, static_cast<int>(indices.size())));
   const int failed = execute_runs(plan, indices, jobs, RunProgress{::isatty(STDERR_FILENO) == 1, quiet});
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (indices.size() == plan.runs.size()) write_timing(plan, wall, used, indices.size());
   if (failed > 0 && !quiet) std::cerr << "sweep: " << failed << " runs failed (their reasons are in the report)\n";
-  return write_report(plan, quiet);
+  return write_report(plan, quiet, pictures);
 }
 
 }  // namespace
@@ -739,7 +789,7 @@ int sweep_command(const std::vector<std::string>& args) {
       SweepPlan plan = create_plan(one("a matrix file"), p.out);
       std::vector<std::size_t> all(plan.runs.size());
       for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-      if (verb == "run") return run_local(plan, all, p.jobs, p.quiet);
+      if (verb == "run") return run_local(plan, all, p.jobs, p.quiet, p.run_pictures);
       const auto [array, report] = submit_slurm(plan, all, p.slurm_options);
       std::printf("array job %s (%d tasks), report job %s\n", array.c_str(),
                   std::min<int>(p.slurm_options.tasks > 0 ? p.slurm_options.tasks : static_cast<int>(all.size()),
@@ -751,7 +801,9 @@ int sweep_command(const std::vector<std::string>& args) {
       if (p.index < 0) throw std::invalid_argument("sweep task needs --index I");
       return run_slurm_task(load_plan(one("a sweep directory")), p.batch, p.index);
     }
-    if (verb == "report") return write_report(load_plan(one("a sweep directory")), p.quiet);
+    if (verb == "report") {
+      return write_report(load_plan(one("a sweep directory")), p.quiet, p.run_pictures);
+    }
     if (verb == "status") {
       const SweepPlan plan = load_plan(one("a sweep directory"));
       int failed = 0, missing = 0;
@@ -790,7 +842,7 @@ int sweep_command(const std::vector<std::string>& args) {
         std::printf("array job %s, report job %s\n", array.c_str(), report.c_str());
         return 0;
       }
-      return run_local(plan, todo, p.jobs, p.quiet);
+      return run_local(plan, todo, p.jobs, p.quiet, p.run_pictures);
     }
     throw std::invalid_argument("unknown sweep command '" + verb + "'");
   } catch (const std::exception& e) {

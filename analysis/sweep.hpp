@@ -62,10 +62,17 @@ std::vector<std::size_t> unfinished_runs(const SweepPlan& plan);
 int execute_runs(const SweepPlan& plan, const std::vector<std::size_t>& indices, int jobs,
                  const RunProgress& progress);
 
+/// Which runs get DIR/runs/<id>/voyage.png (analysis/voyage_picture.py) from the report:
+/// those with a finding (run_findings: a false alarm or warning, a missed event), the first
+/// kMaxFlaggedPictures of them in plan order; every run that ran; none.
+enum class RunPictures { kFlagged, kAll, kNone };
+constexpr std::size_t kMaxFlaggedPictures = 12;
+
 /// Reads every result of the plan and writes DIR/report/ (scores.json, scores.csv,
-/// reliability.csv, leads.csv, nowcast_windows.csv, runs.csv, summary.txt and the pictures).
-/// Returns 0, or 3 when a gate limit of the matrix is not met (the summary says which).
-int write_report(const SweepPlan& plan, bool quiet);
+/// reliability.csv, leads.csv, nowcast_windows.csv, runs.csv, summary.txt and the pictures)
+/// and the chosen runs' pictures. Returns 0, or 3 when a gate limit of the matrix is not met
+/// (the summary says which).
+int write_report(const SweepPlan& plan, bool quiet, RunPictures pictures = RunPictures::kFlagged);
 
 struct SlurmOptions {
   std::string partition, account;

@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "analysis/voyage_picture.hpp"
 #include "scene/scene.hpp"
 
 namespace holdwatch::analysis {
@@ -84,7 +85,8 @@ double forecast_latency(const MatrixDef& m, const predictor::PredictorDef& def) 
 }
 
 RunRecord run_and_record(const RunSpec& spec, const MatrixDef& matrix, const std::string& commit,
-                         std::string* series_csv) {
+                         std::string* series_csv,
+                         std::vector<std::pair<std::string, std::string>>* picture_csvs) {
   const auto w0 = std::chrono::steady_clock::now();
   RunRecord r;
   r.id = spec.id;
@@ -155,6 +157,9 @@ RunRecord run_and_record(const RunSpec& spec, const MatrixDef& matrix, const std
     }
     r.alerts = series.alerts;
     if (series_csv) *series_csv = voyage_series_csv(series);
+    if (picture_csvs) {
+      *picture_csvs = analysis::picture_csvs({r.monitored, vr.states, vr.forecasts, vr.warnings, vr.truth, 0});
+    }
 
     for (const auto& [f, effect] : forecasts) {
       ForecastRecord fr;
@@ -610,6 +615,17 @@ SweepScores score_records(const std::vector<RunRecord>& records) {
   for (const auto& [set, bands] : groups) {
     for (const auto& [band, runs] : bands) out.sets[set][band] = score_population(runs);
   }
+  return out;
+}
+
+std::vector<std::string> run_findings(const RunRecord& r) {
+  if (!r.ok) return {};
+  const ScoreMap s = score_population({&r}).scores;
+  std::vector<std::string> out;
+  if (s.at("voyages_with_false_alarm") > 0) out.push_back("false alarm");
+  if (s.at("voyages_with_false_warning") > 0) out.push_back("false warning");
+  if (s.at("liquefaction_missed") > 0) out.push_back("liquefaction missed");
+  if (s.at("heel_missed") > 0) out.push_back("heel alarm missed");
   return out;
 }
 

@@ -114,9 +114,11 @@ struct RunRecord {
 
 /// Runs the voyage of `spec` (its scene text) and records it; never throws: a refused scene, an
 /// exception or a non-finite state gives ok = false with the reason. `series_csv`, when given,
-/// receives the voyage's time series (voyage_series_csv) of a run that ran.
+/// receives the voyage's time series (voyage_series_csv) of a run that ran; `picture_csvs` the
+/// files its picture is drawn from (analysis/voyage_picture.hpp).
 RunRecord run_and_record(const RunSpec& spec, const MatrixDef& matrix, const std::string& commit,
-                         std::string* series_csv = nullptr);
+                         std::string* series_csv = nullptr,
+                         std::vector<std::pair<std::string, std::string>>* picture_csvs = nullptr);
 
 /// The latency the matrix's model gives a forecast of this scene [s].
 double forecast_latency(const MatrixDef& matrix, const predictor::PredictorDef& def);
@@ -154,6 +156,11 @@ std::string sea_band(double hs_m);
 
 /// Every score of every population.
 SweepScores score_records(const std::vector<RunRecord>& records);
+
+/// What a fleet manager would look at in one run, by the scores' own rules: "false alarm",
+/// "false warning", "liquefaction missed" (no warning standing before a hold's truth crossed:
+/// late or absent), "heel alarm missed"; empty for a run that did well or failed.
+std::vector<std::string> run_findings(const RunRecord& r);
 
 /// The scores a gate may name.
 const std::vector<std::string>& gate_score_names();

@@ -66,6 +66,16 @@ TEST(Sweep, RunsReportsRefusesASecondSweepAndResumesOnlyWhatIsMissing) {
   EXPECT_EQ(series.rfind("t_s,truth_heel_deg,nowcast_heel_deg,alert_level,hold1_truth_liquefied", 0), 0u);
   EXPECT_GT(std::count(series.begin(), series.end(), '\n'), 30);
   EXPECT_FALSE(fs::exists(fs::path(dir) / "runs" / plan.runs[2].id / "series.csv"));
+  // ... and the files of its picture; the report draws the picture on request.
+  const fs::path run0 = fs::path(dir) / "runs" / plan.runs[0].id;
+  for (const char* f : {"truth.csv", "nowcast.csv", "forecast.csv", "warnings.csv"}) {
+    EXPECT_TRUE(fs::exists(run0 / f)) << f;
+  }
+  EXPECT_EQ(write_report(plan, true, RunPictures::kAll), 3);
+  EXPECT_GT(fs::file_size(run0 / "voyage.png"), 20000u);
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "runs" / plan.runs[2].id / "voyage.png"));
+  EXPECT_NE(read(report / "summary.txt").find("Run pictures (2 drawn;"), std::string::npos)
+      << read(report / "summary.txt");
   const std::string summary = read(report / "summary.txt");
   EXPECT_NE(summary.find("FAILED no_imu-v"), std::string::npos) << summary;
   EXPECT_NE(summary.find("imu"), std::string::npos);

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The picture of one voyage, replay or sweep run, drawn from its run directory's CSV files.
 
-Usage: /usr/bin/python3 analysis/voyage_picture.py [--name FILE] [--title TEXT] DIR [DIR...]
+Usage: /usr/bin/python3 analysis/voyage_picture.py [--name FILE] [--title TEXT] [--dpi N] DIR...
 
 Reads from each DIR (comma-separated, header row first; written by analysis/voyage_picture.cpp
 for `holdwatch voyage`, `holdwatch replay` and the sweep's runs):
@@ -61,7 +61,7 @@ NOWCAST_COLOUR = "tab:blue"
 FORECAST_COLOUR = "tab:purple"
 FORECAST_ALPHA = 0.13  # several forecasts overlap: the band darkens where they agree
 DEG = 180 / math.pi
-DPI = 100
+DPI = 100  # 12 in wide: 1200 px
 
 
 def hold_number(text):
@@ -277,7 +277,7 @@ def draw_alerts(ax, run):
               frameon=False, title="colour: priority\nfill: state", title_fontsize=8)
 
 
-def draw_run(run, title, path):
+def draw_run(run, title, path, dpi=DPI):
     holds = run["holds"]
     envelope = any(f["hold"] == 0 for f in run["forecasts"])
     heights = [2.0] * len(holds) + ([2.0] if envelope else []) + [2.0]
@@ -303,7 +303,7 @@ def draw_run(run, title, path):
     fig.suptitle(f"{title}: {what}", x=0.02, ha="left")
     fig.tight_layout()
     # PNG whatever the name ends with (replay draws "replay.png.partial" and renames it).
-    fig.savefig(path, dpi=DPI, bbox_inches="tight", format="png")
+    fig.savefig(path, dpi=dpi, bbox_inches="tight", format="png")
     plt.close(fig)
 
 
@@ -312,6 +312,7 @@ def main(argv):
                                      description="the picture of a voyage from its CSV files")
     parser.add_argument("--name", default="voyage.png", help="file written into each DIR")
     parser.add_argument("--title", help="the picture's title (default: the directory's name)")
+    parser.add_argument("--dpi", type=int, default=DPI, help="pixels per inch (12 in wide)")
     parser.add_argument("dirs", nargs="+", metavar="DIR")
     args = parser.parse_args(argv[1:])
     runs = []
@@ -327,7 +328,7 @@ def main(argv):
         title = args.title or os.path.basename(os.path.normpath(os.path.abspath(run_dir)))
         path = os.path.join(run_dir, args.name)
         try:
-            draw_run(run, title, path)
+            draw_run(run, title, path, args.dpi)
         except OSError as e:
             print(f"voyage_picture: {path}: cannot be written: {e.strerror}", file=sys.stderr)
             return 1

@@ -301,7 +301,7 @@ def draw_run(run, title, path, dpi=DPI):
     if run["axis_end"] > run["end"]:
         what += f" (the run ends at {run['end']:.0f} s, the last forecast reaches on)"
     fig.suptitle(f"{title}: {what}", x=0.02, ha="left")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.45 / fig.get_figheight()))  # room for the title
     # PNG whatever the name ends with (replay draws "replay.png.partial" and renames it).
     fig.savefig(path, dpi=dpi, bbox_inches="tight", format="png")
     plt.close(fig)

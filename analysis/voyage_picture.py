@@ -132,7 +132,8 @@ def load_alerts(path):
                            "instance": count, "revision": count, "text": name})
     out = {}
     for row in sorted(rows, key=lambda r: (r["t_s"], r["line"])):
-        alert = out.setdefault((row["alert_id"], row["instance"]), {"text": row["text"], "rows": []})
+        key = (row["alert_id"], row["instance"])
+        alert = out.setdefault(key, {"text": row["text"], "rows": []})
         alert["rows"].append((row["t_s"], row["priority"], row["state"]))
     return out
 
@@ -234,7 +235,8 @@ def draw_heel(ax, run):
     if truth["t"]:
         ax.plot(truth["t"], truth["roll"], color="grey", linewidth=0.6, alpha=0.7)
         ax.plot(truth["t"], truth["heel"], color="black", linewidth=1.5)
-        handles += [Line2D([], [], color="black", linewidth=1.5, label="truth mean heel (either side)"),
+        handles += [Line2D([], [], color="black", linewidth=1.5,
+                           label="truth mean heel (either side)"),
                     Line2D([], [], color="grey", linewidth=0.6, label="truth roll")]
     for f in run["forecasts"]:
         draw_band(ax, f, "heel")

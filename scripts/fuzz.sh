@@ -10,7 +10,7 @@
 # tests/fuzz/corpus/<target>/crash-<what> so that the test suite replays it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(scene nmea signalk http websocket bag_reader ros_messages lcm_messages dds_messages)
+targets=(scene nmea signalk http bag_reader ros_messages lcm_messages dds_messages)
 jobs=$(nproc 2>/dev/null || echo 2)
 
 build() {

@@ -12,7 +12,7 @@ packages=(
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libyaml-cpp-dev libeigen3-dev gnuplot-nox python3-matplotlib python3-nmea2
-  nlohmann-json3-dev chromium curl iproute2 util-linux nodejs
+  nlohmann-json3-dev libboost-dev chromium curl iproute2 util-linux nodejs
   slurm-wlm munge
   python3-genpy python3-diagnostic-msgs python3-rosgraph-msgs python3-rosparam
   npm

@@ -1,270 +1,201 @@
 #include "nodes/bridge/websocket_client.hpp"
 
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <random>
-
-#include "nodes/bridge/http_client.hpp"
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
 
 namespace holdwatch::bridge {
 
 namespace {
-std::string base64(const unsigned char* data, std::size_t n) {
-  static const char* tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < n; i += 3) {
-    const unsigned v = (data[i] << 16u) | ((i + 1 < n ? data[i + 1] : 0u) << 8u) | (i + 2 < n ? data[i + 2] : 0u);
-    out += tbl[(v >> 18) & 63];
-    out += tbl[(v >> 12) & 63];
-    out += i + 1 < n ? tbl[(v >> 6) & 63] : '=';
-    out += i + 2 < n ? tbl[v & 63] : '=';
-  }
-  return out;
-}
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+using boost::system::error_code;
+using Clock = std::chrono::steady_clock;
+
+// A server that sends nothing for this long is pinged; one that stays silent for as long again
+// is taken as gone (a cable pulled leaves no FIN to notice).
+constexpr std::chrono::seconds kIdleTimeout(30);
 }  // namespace
 
+struct WebSocketClient::Connection {
+  asio::io_context io;
+  websocket::stream<beast::tcp_stream> ws{io};
+  beast::flat_buffer read_buffer;
+  bool open = false;
+  bool reading = false;                ///< an async_read is outstanding
+  std::optional<std::string> message;  ///< read and not yet handed out
+  std::string error;                   ///< why the connection ended
+
+  ~Connection() {
+    // Cancels what is outstanding; the handlers that are then ready run here, the rest (timers)
+    // are destroyed with the io_context without running.
+    error_code ignored;
+    beast::get_lowest_layer(ws).socket().close(ignored);
+    io.restart();
+    io.poll();
+  }
+
+  void end(std::string why) {
+    if (!open) return;
+    open = false;
+    error = std::move(why);
+    error_code ignored;
+    beast::get_lowest_layer(ws).socket().close(ignored);
+  }
+
+  // Runs one ready or arriving handler before `deadline`; at or past it, only what is ready
+  // (a zero timeout still takes what has already arrived). 0 when nothing ran.
+  std::size_t run_one(Clock::time_point deadline) {
+    if (io.stopped()) io.restart();
+    return Clock::now() < deadline ? io.run_one_until(deadline) : io.poll_one();
+  }
+
+  // Runs handlers until `done`; only for operations bound to finish (a timer or a closed socket
+  // ends them), since the handlers refer to the caller's locals.
+  void run_until(const bool& done) {
+    while (!done) {
+      if (io.stopped()) io.restart();
+      if (io.run_one() == 0) break;
+    }
+  }
+
+  void start_read() {
+    if (reading || !open || message) return;
+    reading = true;
+    ws.async_read(read_buffer, [this](error_code ec, std::size_t) {
+      reading = false;
+      if (ec) {
+        const bool closed = ec == websocket::error::closed || ec == asio::error::eof;
+        end(closed ? "connection closed by the server" : "receive: " + ec.message());
+        return;
+      }
+      // Binary messages are handed out like text ones: Signal K sends text only.
+      message = beast::buffers_to_string(read_buffer.data());
+      read_buffer.consume(read_buffer.size());
+    });
+  }
+};
+
+WebSocketClient::WebSocketClient() = default;
 WebSocketClient::~WebSocketClient() { close(); }
 
+bool WebSocketClient::connected() const { return connection_ && connection_->open; }
+
 void WebSocketClient::close() {
-  if (fd_ >= 0) {
-    send_frame(0x8, {});
-    ::close(fd_);
-    fd_ = -1;
+  if (!connection_) return;
+  Connection& c = *connection_;
+  if (c.open) {
+    bool done = false;
+    c.ws.async_close(websocket::close_code::normal, [&done](error_code) { done = true; });
+    const auto deadline = Clock::now() + std::chrono::seconds(1);
+    while (!done && c.run_one(deadline) > 0) {
+    }
   }
+  connection_.reset();  // runs the close handler, if it is still pending, before `done` goes
 }
 
 bool WebSocketClient::connect(const std::string& host, int port, const std::string& target,
                               std::chrono::milliseconds timeout) {
   close();
-  buffer_.clear();
-  fd_ = tcp_connect(host, port, timeout);
-  if (fd_ < 0) {
-    error_ = "connect " + host + ":" + std::to_string(port) + ": " + std::strerror(errno);
+  error_.clear();
+  error_code ec;
+  const asio::ip::address_v4 address = asio::ip::make_address_v4(host, ec);
+  if (ec || port <= 0 || port > 65535) {
+    error_ = "not an IPv4 address and port: " + host + ":" + std::to_string(port);
     return false;
   }
-  std::random_device rd;
-  rng_ = rd();
-  unsigned char key[16];
-  for (auto& k : key) k = static_cast<unsigned char>(rd());
-  const std::string req = "GET " + target + " HTTP/1.1\r\nHost: " + host + ":" + std::to_string(port) +
-                          "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: " +
-                          base64(key, sizeof key) + "\r\nSec-WebSocket-Version: 13\r\n\r\n";
-  if (send(fd_, req.data(), req.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(req.size())) {
-    error_ = "handshake send failed";
-    ::close(fd_);
-    fd_ = -1;
-    return false;
-  }
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::size_t head_end = std::string::npos;
-  while ((head_end = buffer_.find("\r\n\r\n")) == std::string::npos) {
-    std::string ignored;
-    // Ask for one byte more than we have: read_exact then receives whatever arrived.
-    const std::size_t have = buffer_.size();
-    if (!read_exact(have + 1, &ignored, deadline)) {
-      error_ = "no handshake response";
-      ::close(fd_);
-      fd_ = -1;
-      return false;
+  auto c = std::make_unique<Connection>();
+  auto& tcp = beast::get_lowest_layer(c->ws);
+  c->ws.set_option(websocket::stream_base::decorator(
+      [](websocket::request_type& request) { request.set(beast::http::field::user_agent, "holdwatch"); }));
+  c->ws.read_message_max(kMaxMessageBytes);
+  // The stream's timer bounds connect and handshake together.
+  tcp.expires_after(timeout);
+  const std::string host_port = host + ":" + std::to_string(port);
+  websocket::response_type response;
+  std::string stage = "connect";
+  error_code result;
+  bool finished = false;
+  tcp.async_connect(asio::ip::tcp::endpoint(address, static_cast<unsigned short>(port)), [&](error_code connected) {
+    if (connected) {
+      result = connected;
+      finished = true;
+      return;
     }
-    buffer_.insert(0, ignored);  // read_exact consumed it; keep it in the buffer
-    if (buffer_.size() > 65536) {
-      error_ = "handshake response without an end";
-      ::close(fd_);
-      fd_ = -1;
-      return false;
-    }
-  }
-  const std::string head = buffer_.substr(0, head_end);
-  buffer_.erase(0, head_end + 4);
-  reader_ = FrameReader();
-  reader_.append(buffer_.data(), buffer_.size());
-  buffer_.clear();
-  if (head.compare(0, 12, "HTTP/1.1 101") != 0) {
-    error_ = "upgrade refused: " + head.substr(0, head.find("\r\n"));
-    ::close(fd_);
-    fd_ = -1;
-    return false;
-  }
-  return true;
-}
-
-bool WebSocketClient::read_exact(std::size_t n, std::string* out, std::chrono::steady_clock::time_point deadline) {
-  while (buffer_.size() < n) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    // At or past the deadline, still take what has already arrived (a zero timeout polls).
-    pollfd p{fd_, POLLIN, 0};
-    if (poll(&p, 1, static_cast<int>(std::max<long long>(0, left.count()))) <= 0) return false;
-    char buf[8192];
-    const ssize_t got = recv(fd_, buf, sizeof buf, 0);
-    if (got <= 0) return false;
-    buffer_.append(buf, static_cast<std::size_t>(got));
-  }
-  *out = buffer_.substr(0, n);
-  buffer_.erase(0, n);
-  return true;
-}
-
-bool WebSocketClient::send_frame(int opcode, const std::string& payload) {
-  if (fd_ < 0) return false;
-  std::string f;
-  f += static_cast<char>(0x80 | opcode);
-  const std::size_t n = payload.size();
-  if (n < 126) {
-    f += static_cast<char>(0x80 | n);
-  } else if (n < 65536) {
-    f += static_cast<char>(0x80 | 126);
-    f += static_cast<char>((n >> 8) & 0xFF);
-    f += static_cast<char>(n & 0xFF);
-  } else {
-    f += static_cast<char>(0x80 | 127);
-    for (int i = 7; i >= 0; --i) f += static_cast<char>((static_cast<std::uint64_t>(n) >> (8 * i)) & 0xFF);
-  }
-  unsigned char mask[4];
-  for (auto& m : mask) {
-    rng_ = rng_ * 1664525u + 1013904223u;
-    m = static_cast<unsigned char>(rng_ >> 24);
-  }
-  f.append(reinterpret_cast<const char*>(mask), 4);
-  for (std::size_t i = 0; i < n; ++i) f += static_cast<char>(payload[i] ^ static_cast<char>(mask[i % 4]));
-  return send(fd_, f.data(), f.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(f.size());
-}
-
-bool WebSocketClient::send_text(const std::string& text) {
-  if (!send_frame(0x1, text)) {
-    error_ = "send failed";
-    // A failed send leaves the stream unusable (a partial frame, or the peer gone): closed, so
-    // the caller sees connected() false and can reconnect.
-    if (fd_ >= 0) {
-      ::close(fd_);
-      fd_ = -1;
+    stage = "handshake";
+    c->ws.async_handshake(response, host_port, target, [&](error_code upgraded) {
+      result = upgraded;
+      finished = true;
+    });
+  });
+  c->run_until(finished);
+  if (!finished || result) {
+    if (result == websocket::error::upgrade_declined) {
+      error_ = "upgrade refused by " + host_port + ": HTTP " + std::to_string(response.result_int());
+    } else {
+      error_ = stage + " " + host_port + ": " + (finished ? result.message() : "no answer");
     }
     return false;
   }
+  // From here on the WebSocket's own timers watch the connection, not the TCP stream's.
+  tcp.expires_never();
+  websocket::stream_base::timeout watch{};
+  watch.handshake_timeout = std::chrono::seconds(5);  // the closing handshake
+  watch.idle_timeout = kIdleTimeout;
+  watch.keep_alive_pings = true;
+  c->ws.set_option(watch);
+  c->ws.text(true);
+  c->open = true;
+  connection_ = std::move(c);
   return true;
 }
 
-bool WebSocketClient::fill(std::chrono::steady_clock::time_point deadline) {
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-  // At or past the deadline, still take what has already arrived (a zero timeout polls).
-  pollfd p{fd_, POLLIN, 0};
-  if (poll(&p, 1, static_cast<int>(std::max<long long>(0, left.count()))) <= 0) return false;
-  char buf[8192];
-  const ssize_t got = recv(fd_, buf, sizeof buf, 0);
-  if (got == 0 || (got < 0 && errno != EINTR && errno != EAGAIN && errno != EWOULDBLOCK)) {
-    // The server went away (closed, reset): connected() turns false.
-    error_ = got == 0 ? "connection closed by the server" : std::string("receive: ") + std::strerror(errno);
-    ::close(fd_);
-    fd_ = -1;
+bool WebSocketClient::send_text(const std::string& text, std::chrono::milliseconds timeout) {
+  if (!connected()) {
+    error_ = connection_ ? connection_->error : "not connected";
     return false;
   }
-  if (got < 0) return false;
-  reader_.append(buf, static_cast<std::size_t>(got));
+  Connection& c = *connection_;
+  bool done = false;
+  error_code result;
+  c.ws.async_write(asio::buffer(text), [&](error_code sent, std::size_t) {
+    result = sent;
+    done = true;
+  });
+  const auto deadline = Clock::now() + timeout;
+  while (!done && c.run_one(deadline) > 0) {
+  }
+  if (!done) {
+    // A write that does not finish leaves the stream unusable: closed, so the caller sees
+    // connected() false and can reconnect; the cancelled write's handler runs before `done` goes.
+    c.end("send timed out");
+    c.run_until(done);
+  } else if (result) {
+    c.end("send: " + result.message());
+  }
+  if (!c.open) {
+    error_ = c.error;
+    return false;
+  }
   return true;
 }
 
 std::optional<std::string> WebSocketClient::receive_text(std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::optional<std::chrono::steady_clock::time_point> frame_deadline;
-  while (fd_ >= 0) {
-    std::optional<FrameReader::Event> e = reader_.next();
-    if (!e) {
-      if (!reader_.error().empty()) {
-        error_ = "protocol error: " + reader_.error();
-        ::close(fd_);
-        fd_ = -1;
-        return std::nullopt;
-      }
-      // A frame that started arriving is read to its end (up to 5 s more) so the stream stays
-      // aligned even when the caller's timeout is short.
-      if (reader_.mid_frame() && !frame_deadline) {
-        frame_deadline = std::max(deadline, std::chrono::steady_clock::now() + std::chrono::seconds(5));
-      }
-      if (!fill(frame_deadline ? *frame_deadline : deadline)) {
-        if (reader_.mid_frame()) error_ = "truncated frame";
-        return std::nullopt;
-      }
-      continue;
-    }
-    frame_deadline.reset();
-    switch (e->kind) {
-      case FrameReader::Event::Kind::kClose:
-        ::close(fd_);
-        fd_ = -1;
-        error_ = "closed by peer";
-        return std::nullopt;
-      case FrameReader::Event::Kind::kPing:
-        send_frame(0xA, e->payload);
-        break;
-      case FrameReader::Event::Kind::kPong:
-        break;
-      case FrameReader::Event::Kind::kText:
-        return std::move(e->payload);
-    }
+  if (!connection_) return std::nullopt;
+  Connection& c = *connection_;
+  const auto deadline = Clock::now() + timeout;
+  c.start_read();
+  while (!c.message && c.open && c.run_one(deadline) > 0) {
   }
-  return std::nullopt;
-}
-
-std::optional<FrameReader::Event> FrameReader::next() {
-  while (error_.empty()) {
-    if (buffer_.size() < 2) return std::nullopt;
-    const auto b0 = static_cast<unsigned char>(buffer_[0]);
-    const auto b1 = static_cast<unsigned char>(buffer_[1]);
-    std::size_t at = 2;
-    std::uint64_t n = b1 & 0x7F;
-    if (n == 126) {
-      if (buffer_.size() < at + 2) return std::nullopt;
-      n = (static_cast<unsigned>(static_cast<unsigned char>(buffer_[2])) << 8u) | static_cast<unsigned char>(buffer_[3]);
-      at += 2;
-    } else if (n == 127) {
-      if (buffer_.size() < at + 8) return std::nullopt;
-      n = 0;
-      for (std::size_t i = 0; i < 8; ++i) n = (n << 8u) | static_cast<unsigned char>(buffer_[at + i]);
-      at += 8;
-    }
-    const int opcode = b0 & 0x0F;
-    const bool fin = (b0 & 0x80) != 0;
-    const bool control = (opcode & 0x8) != 0;
-    if (b0 & 0x70) {
-      error_ = "a frame with reserved bits set (no extension was agreed)";
-    } else if (opcode != 0x0 && opcode != 0x1 && opcode != 0x2 && opcode != 0x8 && opcode != 0x9 && opcode != 0xA) {
-      error_ = "a frame of reserved opcode " + std::to_string(opcode);
-    } else if (control && (!fin || n > 125)) {
-      error_ = "a fragmented or oversized control frame";
-    } else if (n > kMaxMessageBytes - (control ? 0 : message_.size())) {
-      error_ = "a message longer than " + std::to_string(kMaxMessageBytes) + " bytes";
-    } else if (opcode == 0x0 && !in_message_) {
-      error_ = "a continuation frame without a message to continue";
-    } else if ((opcode == 0x1 || opcode == 0x2) && in_message_) {
-      error_ = "a new message inside a fragmented one";
-    }
-    if (!error_.empty()) return std::nullopt;
-    const bool masked = (b1 & 0x80) != 0;
-    const std::size_t mask_at = at;
-    if (masked) at += 4;
-    if (buffer_.size() < at || buffer_.size() - at < n) return std::nullopt;
-    std::string payload = buffer_.substr(at, static_cast<std::size_t>(n));
-    if (masked) {
-      for (std::size_t i = 0; i < payload.size(); ++i) payload[i] = static_cast<char>(payload[i] ^ buffer_[mask_at + i % 4]);
-    }
-    buffer_.erase(0, at + static_cast<std::size_t>(n));
-    if (opcode == 0x8) return Event{Event::Kind::kClose, std::move(payload)};
-    if (opcode == 0x9) return Event{Event::Kind::kPing, std::move(payload)};
-    if (opcode == 0xA) return Event{Event::Kind::kPong, std::move(payload)};
-    // Binary messages are joined like text ones: Signal K sends text only.
-    message_ += payload;
-    in_message_ = !fin;
-    if (fin) {
-      Event e{Event::Kind::kText, std::move(message_)};
-      message_.clear();
-      return e;
-    }
+  if (c.message) {
+    std::optional<std::string> m = std::move(c.message);
+    c.message.reset();
+    return m;
   }
+  if (!c.open) error_ = c.error;
   return std::nullopt;
 }
 

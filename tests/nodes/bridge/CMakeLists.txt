@@ -1,7 +1,8 @@
 # tests/nodes/bridge mirrors nodes/bridge/.
 #   test_bridge          sentences, IEC 61162-450 framing and UDP on 127.0.0.1, the publisher's
 #                        BAM behaviour; every emitted sentence checked by Debian's pynmea2; the
-#                        input allow-list and the audit log
+#                        input allow-list and the audit log; the HTTP and WebSocket client (Beast)
+#                        against servers on 127.0.0.1 that misbehave on purpose
 #   test_bridge_signalk  round trip against a real signalk-server, run inside a loopback-only
 #                        network namespace (in_loopback_netns.sh); needs the install fixture
 #   bridge_signalk_screenshot  scripts/signalk_screenshot.sh + a PNG check (not blank)
@@ -10,12 +11,15 @@
 #                        (cargo_display_test.sh/.js); skipped (77) without chromium or the install
 # The Signal K server is installed once by the fixture bridge_signalk_install (npm, cached in
 # .cache/signalk); if that fails the dependent tests fail, they are not skipped.
+find_package(Boost 1.74 REQUIRED)  # the misbehaving servers of http_websocket_test
+find_package(Threads REQUIRED)
 set(bridge_test_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(signalk_entry ${PROJECT_SOURCE_DIR}/.cache/signalk/node_modules/signalk-server/bin/signalk-server)
 
 add_executable(test_bridge nmea0183_test.cpp alert_sentences_test.cpp iec61162_450_test.cpp
-               alert_publisher_test.cpp stream_parsing_test.cpp input_guard_test.cpp audit_log_test.cpp)
-target_link_libraries(test_bridge PRIVATE holdwatch_bridge holdwatch_test_support GTest::gtest_main)
+               alert_publisher_test.cpp http_websocket_test.cpp input_guard_test.cpp audit_log_test.cpp)
+target_link_libraries(test_bridge PRIVATE holdwatch_bridge holdwatch_test_support GTest::gtest_main Boost::headers
+                      Threads::Threads)
 target_compile_definitions(test_bridge PRIVATE HOLDWATCH_BRIDGE_TEST_DIR="${bridge_test_dir}")
 holdwatch_project_target(test_bridge)
 gtest_discover_tests(test_bridge DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS bridge)

@@ -32,6 +32,7 @@ std::string node_usage(const std::string& program) {
   return "usage: " + program +
          " --scene <file.yaml> [--transport inprocess|ros|lcm|dds] [--set key=value]...\n"
          "  [--lcm-url tcpq://127.0.0.1:<port>] [--dds-domain <id>] [--dds-udp-only] [--dds-profile <xml>]\n"
+         "  [--dds-security <dir> [--dds-identity <name>]]\n"
          "  [--ros-master <uri>] [--real-time] [--rate <x>] [--duration <s>] [--use-sim-time]\n"
          "  [--deterministic] [--reliable-sensors] [--state-period <s>] [--idle-timeout <s>] [--node-name <name>]\n"
          "  [--wait-for-subscribers <n>]\n";
@@ -68,6 +69,10 @@ NodeOptions parse_node_options(int argc, char** argv, const std::string& default
       o.transport_options.dds.shared_memory = false;
     } else if (a == "--dds-profile") {
       o.transport_options.dds.profile_file = value();
+    } else if (a == "--dds-security") {
+      o.transport_options.dds.security.directory = value();
+    } else if (a == "--dds-identity") {
+      o.transport_options.dds.security.identity = value();
     } else if (a == "--ros-master") {
       o.transport_options.ros.master_uri = value();
     } else if (a == "--real-time") {
@@ -101,6 +106,14 @@ NodeOptions parse_node_options(int argc, char** argv, const std::string& default
   if (!launch_name.empty() && !o.given.count("--node-name")) o.node_name = launch_name;
   o.transport_options.ros.node_name = o.node_name;
   o.transport_options.dds.participant_name = o.node_name;
+  // The DDS Security identity is the node's role (holdwatch_predictor: predictor), whatever its
+  // node name: the permissions grant by role.
+  const std::string prefix = "holdwatch_";
+  if (o.transport_options.dds.security.identity.empty()) {
+    o.transport_options.dds.security.identity = default_node_name.rfind(prefix, 0) == 0
+                                                    ? default_node_name.substr(prefix.size())
+                                                    : default_node_name;
+  }
   return o;
 }
 

@@ -8,6 +8,10 @@
 //   --lcm-url tcpq://127.0.0.1:<port>   LCM hub (default tcpq://127.0.0.1:7700); memq:// too
 //   --dds-domain <id>                   Fast DDS domain (default 0); --dds-udp-only: no SHM;
 //   --dds-profile <xml>                 a Fast DDS XML profile (loopback only)
+//   --dds-security <dir>                DDS Security with the documents of
+//                                       scripts/make_dds_security.sh; --dds-identity <name>
+//                                       picks the certificate (default the node's role:
+//                                       simulator, predictor, bridge)
 //   --ros-master <uri>                  default $ROS_MASTER_URI, else http://127.0.0.1:11311
 //   --real-time                         simulator: pace by the wall clock; --rate <x> sets the
 //                                       speed-up (implies --real-time)

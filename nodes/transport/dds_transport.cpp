@@ -6,7 +6,9 @@
 #include <holdwatchPubSubTypes.h>
 
 #include <atomic>
+#include <cerrno>
 #include <condition_variable>
+#include <cstring>
 #include <deque>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -19,6 +21,8 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -65,6 +69,37 @@ eprosima::fastrtps::rtps::Locator_t loopbackUdp() {
   return loc;  // port 0: Fast DDS fills in the well-known ports of the domain
 }
 
+// DDS Security: authentication (PKI-DH), access control (the CA-signed governance and
+// permissions) and encryption (AES-GCM-GMAC) as participant properties. Every document is
+// checked to be readable first, so that a missing one is named rather than left to Fast DDS's
+// log; Fast DDS then verifies the certificates and signatures when the participant is created.
+void applySecurity(const DdsOptions& o, fdds::DomainParticipantQos* pqos) {
+  const DdsSecurityOptions& s = o.security;
+  if (s.directory.empty()) return;
+  const std::string identity = s.identity.empty() ? o.participant_name : s.identity;
+  const std::filesystem::path dir = std::filesystem::absolute(s.directory);
+  const auto document = [&dir](const std::string& file) {
+    const std::filesystem::path path = dir / file;
+    if (!std::ifstream(path)) {
+      throw std::invalid_argument("DDS security: " + path.string() + ": cannot be read (" + std::strerror(errno) +
+                                  "); scripts/make_dds_security.sh makes the documents");
+    }
+    return "file://" + path.string();
+  };
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+  auto& properties = pqos->properties().properties();
+  properties.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  properties.emplace_back(auth + "identity_ca", document("ca.cert.pem"));
+  properties.emplace_back(auth + "identity_certificate", document(identity + ".cert.pem"));
+  properties.emplace_back(auth + "private_key", document(identity + ".key.pem"));
+  properties.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  properties.emplace_back(access + "permissions_ca", document("ca.cert.pem"));
+  properties.emplace_back(access + "governance", document("governance.p7s"));
+  properties.emplace_back(access + "permissions", document("permissions.p7s"));
+  properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 fdds::DomainParticipantQos loopbackParticipantQos(const DdsOptions& o) {
   fdds::DomainParticipantQos pqos;
   pqos.name(o.participant_name);
@@ -85,6 +120,7 @@ fdds::DomainParticipantQos loopbackParticipantQos(const DdsOptions& o) {
   pqos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
       eprosima::fastrtps::Duration_t(1, 0);
   if (!o.shared_memory) pqos.wire_protocol().default_unicast_locator_list.push_back(loopbackUdp());
+  applySecurity(o, &pqos);
   return pqos;
 }
 
@@ -146,6 +182,7 @@ struct DdsTransport::Impl {
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
+  bool secured = false;  ///< DDS Security on: a refused writer or reader may be a missing grant
   std::map<std::string, fdds::Topic*> topics;
   std::map<std::string, fdds::DataWriter*> writers;
   std::multimap<std::string, fdds::DataReader*> readers;
@@ -273,6 +310,10 @@ struct DdsTransport::Impl {
 DdsTransport::DdsTransport(const DdsOptions& options) : impl_(std::make_unique<Impl>()) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   const auto domain = static_cast<fdds::DomainId_t>(options.domain_id);
+  if (!options.profile_file.empty() && !options.security.directory.empty()) {
+    throw std::invalid_argument("DDS: --dds-security and --dds-profile cannot be combined: put the security "
+                                "properties into the profile instead");
+  }
   if (!options.profile_file.empty()) {
     if (factory->load_XML_profiles_file(options.profile_file) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error("DDS: cannot load XML profiles '" + options.profile_file + "'");
@@ -282,9 +323,16 @@ DdsTransport::DdsTransport(const DdsOptions& options) : impl_(std::make_unique<I
   } else {
     impl_->participant = factory->create_participant(domain, loopbackParticipantQos(options));
   }
+  if (!impl_->participant && !options.security.directory.empty()) {
+    throw std::runtime_error("DDS: cannot create the participant: the security documents in " +
+                             options.security.directory +
+                             " were refused (a certificate or key not of the CA, an expired one, or a governance "
+                             "or permissions document whose signature does not hold; Fast DDS's log says which)");
+  }
   if (!impl_->participant) throw std::runtime_error("DDS: cannot create the participant");
   impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  impl_->secured = !options.security.directory.empty();
   if (!impl_->publisher || !impl_->subscriber) {
     throw std::runtime_error("DDS: cannot create publisher/subscriber");
   }
@@ -301,7 +349,10 @@ void DdsTransport::advertiseT(const std::string& topic, Qos qos) {
   fdds::DataWriter* w =
       impl_->publisher->create_datawriter(t, writerQos(qos, durableSensor<M>(qos)), listener.get());
   impl_->writer_listeners.push_back(std::move(listener));
-  if (!w) throw std::runtime_error("DDS: cannot create a writer for '" + topic + "'");
+  if (!w) {
+    throw std::runtime_error("DDS: cannot create a writer for '" + topic + "'" +
+                             (impl_->secured ? " (is this identity granted to publish it?)" : ""));
+  }
   impl_->writers.emplace(topic, w);
 }
 
@@ -329,7 +380,10 @@ void DdsTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb)
       std::make_unique<Impl::ReaderListener<M, Wire>>(impl_.get(), topic, std::move(cb));
   fdds::DataReader* r = impl_->subscriber->create_datareader(
       t, readerQos(qos, durableSensor<M>(qos)), listener.get());
-  if (!r) throw std::runtime_error("DDS: cannot create a reader for '" + topic + "'");
+  if (!r) {
+    throw std::runtime_error("DDS: cannot create a reader for '" + topic + "'" +
+                             (impl_->secured ? " (is this identity granted to subscribe to it?)" : ""));
+  }
   impl_->readers.emplace(topic, r);
   impl_->listeners.push_back(std::move(listener));
 }

@@ -24,6 +24,15 @@ struct LcmOptions {
   std::string url = "tcpq://127.0.0.1:7700";
 };
 
+// DDS Security (OMG DDS Security 1.1 with Fast DDS's builtin plugins): the directory that
+// scripts/make_dds_security.sh fills (ca.cert.pem, governance.p7s, permissions.p7s and
+// <identity>.cert.pem / .key.pem); empty: security off. `identity` picks the certificate and key
+// (empty: the participant's name).
+struct DdsSecurityOptions {
+  std::string directory;
+  std::string identity;
+};
+
 struct DdsOptions {
   int domain_id = 0;
   // true: shared memory + UDPv4 on 127.0.0.1 (data between processes of this host uses SHM);
@@ -33,6 +42,7 @@ struct DdsOptions {
   // and the participant is created from its default profile instead of the built-in QoS.
   std::string profile_file;
   std::string participant_name = "holdwatch";
+  DdsSecurityOptions security;
 };
 
 struct TransportOptions {

@@ -27,6 +27,7 @@ holdwatch_project_target(holdwatch_test_pubsub)
 # The middleware (server, observer, node options) of the tests that run node processes.
 add_library(holdwatch_test_node_middleware STATIC support/node_middleware.cpp)
 target_link_libraries(holdwatch_test_node_middleware PUBLIC holdwatch_test_support holdwatch_transport)
+target_compile_definitions(holdwatch_test_node_middleware PRIVATE HOLDWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 holdwatch_project_target(holdwatch_test_node_middleware)
 
 function(holdwatch_nodes_test name)
@@ -59,6 +60,7 @@ endif()
 if(TARGET holdwatch_transport_dds)
   holdwatch_nodes_test(test_nodes_dds SOURCES dds_transport_test.cpp
     LIBS holdwatch_transport_dds holdwatch_msgs_dds)
+  holdwatch_nodes_test(test_nodes_dds_security SOURCES dds_security_test.cpp LIBS holdwatch_transport_dds)
 endif()
 
 # The three definition sets in msgs/ carry the same fields, types, constants and unit tags.
@@ -96,6 +98,16 @@ foreach(backend ros lcm dds)
     add_dependencies(test_nodes_faults_${backend} holdwatch_simulator_node holdwatch_predictor_node)
   endif()
 endforeach()
+# The same voyage over DDS with DDS Security: the nodes under their roles' grants.
+if(TARGET holdwatch_transport_dds)
+  holdwatch_nodes_test(test_nodes_processes_dds_secure SERIAL SOURCES node_processes_test.cpp
+    LIBS holdwatch_nodes holdwatch_test_node_middleware)
+  target_compile_definitions(test_nodes_processes_dds_secure PRIVATE
+    HOLDWATCH_TEST_TRANSPORT="dds_secure"
+    HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
+    HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
+  add_dependencies(test_nodes_processes_dds_secure holdwatch_simulator_node holdwatch_predictor_node)
+endif()
 # The nodes' settings from the parameter server: the rules, then rosparam and node processes on a
 # private roscore (tests/nodes/node_parameters_test.cpp).
 if(TARGET holdwatch_transport_ros)

@@ -1,6 +1,7 @@
 // The simulator and predictor nodes as separate processes over one real transport (compiled
-// once per transport: HOLDWATCH_TEST_TRANSPORT = "ros", "lcm" or "dds"), with the servers the
-// transport needs started here on 127.0.0.1 and stopped by PID (tests/nodes/support/servers.*).
+// once per transport: HOLDWATCH_TEST_TRANSPORT = "ros", "lcm", "dds" or "dds_secure": DDS with DDS
+// Security, the nodes under their roles' grants), with the servers the transport needs started
+// here on 127.0.0.1 and stopped by PID (tests/nodes/support/servers.*).
 // The test process observes every topic through its own endpoint.
 //
 //  * VoyageOverTransport: T1 (launch_configs/scenes/t1_small_voyage.yaml) for 32 s of simulated

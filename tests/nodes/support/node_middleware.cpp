@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
+#include <stdexcept>
+
 #include "nodes/transport/transport_factory.hpp"
 
 namespace holdwatch::test_support {
@@ -25,8 +28,18 @@ NodeMiddleware::NodeMiddleware(const std::string& transport, const std::string& 
     o.dds.domain_id = 100 + static_cast<int>(getpid() % 100);
     o.dds.participant_name = observer_name;
     args = {"--transport", "dds", "--dds-domain", std::to_string(o.dds.domain_id)};
+    if (transport == "dds_secure") {
+      // DDS Security with a fresh CA: the nodes present their roles' identities, the observer
+      // the test identity (every topic).
+      security_documents = std::make_unique<TempDir>();
+      const std::string make = "bash " HOLDWATCH_SOURCE_DIR "/scripts/make_dds_security.sh '" +
+                               security_documents->path() + "' >/dev/null 2>&1";
+      if (std::system(make.c_str()) != 0) throw std::runtime_error("scripts/make_dds_security.sh failed");
+      o.dds.security = {security_documents->path(), "test"};
+      args.insert(args.end(), {"--dds-security", security_documents->path()});
+    }
   }
-  observer = tr::makeTransport(transport, o);
+  observer = tr::makeTransport(transport == "dds_secure" ? "dds" : transport, o);
 }
 
 std::string diagnosticValue(const nodes::msg::DiagnosticArray& d, const std::string& key) {

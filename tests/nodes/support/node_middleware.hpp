@@ -12,16 +12,20 @@
 
 #include "nodes/messages.hpp"
 #include "nodes/transport/transport.hpp"
+#include "process.hpp"
 #include "servers.hpp"
 
 namespace holdwatch::test_support {
 
 struct NodeMiddleware {
-  // transport: "ros", "lcm" or "dds"; observer_name: the observer's ROS node / DDS participant.
+  // transport: "ros", "lcm", "dds" or "dds_secure" (DDS Security with the documents of
+  // scripts/make_dds_security.sh, made for this test); observer_name: the observer's ROS node /
+  // DDS participant.
   NodeMiddleware(const std::string& transport, const std::string& observer_name);
 
   std::unique_ptr<RosCore> core;  // ros only
   std::unique_ptr<LcmHub> hub;    // lcm only
+  std::unique_ptr<TempDir> security_documents;  // dds_secure only
   std::unique_ptr<nodes::transport::Transport> observer;
   std::vector<std::string> args;  // transport options for the node processes
   std::map<std::string, std::string> env;

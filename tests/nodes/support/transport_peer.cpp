@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
       options.dds.domain_id = std::stoi(next());
     else if (a == "--dds-profile")
       options.dds.profile_file = next();
+    else if (a == "--dds-security")
+      options.dds.security.directory = next();
+    else if (a == "--dds-identity")
+      options.dds.security.identity = next();
     else if (a == "--dds-udp-only")
       options.dds.shared_memory = false;
     else {

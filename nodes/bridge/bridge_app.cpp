@@ -366,6 +366,9 @@ msg::DiagnosticStatus BridgeApp::diagnostic_status() const {
   kv("alert_sync", synced_ ? "complete" : "gathering the predictor's active alerts (cyclic repeat)");
   if (signalk_) {
     kv("signalk", signalk_->connected() ? "connected" : "disconnected, retrying");
+    kv("signalk_security", config_.signalk_config.token_file.empty()
+                               ? "off: no token file, any client of the server can acknowledge"
+                               : "token in " + config_.signalk_config.token_file);
     n("signalk_reconnects", stats_.signalk_reconnects);
     n("signalk_stale_cleared", stats_.signalk_stale_cleared);
     n("signalk_failures", stats_.signalk_failures);

@@ -42,7 +42,8 @@ std::uint64_t bytes(const std::string& option, const std::string& v) {
 std::string bridge_usage() {
   return "  bridge: --bridge <addr:port> [--bridge-listen <[addr:]port>] [--bridge-alr] [--bridge-talker XX]\n"
          "    [--bridge-source XXnnnn] [--bridge-alc-period <s>] [--bridge-hbt-period <s>]\n"
-         "    [--bridge-signalk <host:port>] [--bridge-no-hrm-roll] [--bridge-sync-period <s>]\n"
+         "    [--bridge-signalk <host:port>] [--bridge-signalk-token-file <file>] [--bridge-no-hrm-roll]\n"
+         "    [--bridge-sync-period <s>]\n"
          "    [--bridge-allow-acn SFI@ADDR[:PORT]]... [--bridge-allow-hrm SFI@ADDR[:PORT]]...\n"
          "    [--bridge-audit-log <file>] [--bridge-audit-max-bytes <n>]\n"
          "    (no --bridge-allow-acn/-hrm: ACN/HRM only from loopback senders)\n";
@@ -110,6 +111,8 @@ std::vector<std::string> take_bridge_options(const std::vector<std::string>& arg
       c.signalk = true;
       c.signalk_config.host = e.address;
       c.signalk_config.port = e.port;
+    } else if (a == "--bridge-signalk-token-file") {
+      c.signalk_config.token_file = value();
     } else if (a == "--bridge-sync-period") {
       c.sync_period_s = number(a, value());
       if (c.sync_period_s < 0) throw std::invalid_argument(a + " needs a number >= 0");

@@ -11,6 +11,8 @@
 //   --bridge-alc-period <s>         cyclic alert list period (default 30)
 //   --bridge-hbt-period <s>         heartbeat period (default 60; 0: none)
 //   --bridge-signalk <host:port>    also push to a Signal K server
+//   --bridge-signalk-token-file <f> ... with its security on: the access token kept in <f>
+//                                   (0600), got by a device access request when missing
 //   --bridge-no-hrm-roll            do not turn HRM into /hull/imu
 //   --bridge-sync-period <s>        holdwatch_bridge_node: how long after its start the alert list
 //                                   counts as complete (the predictor repeats its active alerts

@@ -74,7 +74,7 @@ HttpResponse parse_http_response(const std::string& raw) {
 
 HttpResponse http_request(const std::string& host, int port, const std::string& method, const std::string& target,
                           const std::string& body, const std::string& content_type,
-                          std::chrono::milliseconds timeout) {
+                          std::chrono::milliseconds timeout, const std::string& bearer_token) {
   HttpResponse failed;
   error_code ec;
   const asio::ip::address_v4 address = asio::ip::make_address_v4(host, ec);
@@ -91,6 +91,7 @@ HttpResponse http_request(const std::string& host, int port, const std::string& 
   request.set(http::field::host, endpoint_text(host, port));
   request.set(http::field::connection, "close");
   request.set(http::field::accept, "application/json");
+  if (!bearer_token.empty()) request.set(http::field::authorization, "Bearer " + bearer_token);
   if (!body.empty() || verb == http::verb::post || verb == http::verb::put) {
     request.set(http::field::content_type, content_type);
     request.body() = body;

@@ -1,7 +1,17 @@
 #include "nodes/bridge/signalk_client.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <sstream>
 
 #include "nodes/bridge/http_client.hpp"
 
@@ -264,8 +274,118 @@ SignalKClient::SignalKClient(predictor::AlertManager& manager, ClientConfig conf
 SignalKClient::SignalKClient(AlertSource& source, ClientConfig config)
     : source_(source), config_(std::move(config)), tracker_(source_.alerts()) {}
 
+namespace {
+std::string read_first_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+// Writes `text` to `path` readable by its owner only (a token is a password).
+bool write_private(const std::string& path, const std::string& text, std::string* error) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  if (fd < 0 || ::fchmod(fd, 0600) != 0 || ::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size())) {
+    *error = path + ": " + std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+    return false;
+  }
+  ::close(fd);
+  return true;
+}
+
+// A random (version 4) UUID: the clientId of holdwatch's device access request.
+std::string random_uuid() {
+  std::random_device rd;
+  unsigned char b[16];
+  for (auto& x : b) x = static_cast<unsigned char>(rd());
+  b[6] = static_cast<unsigned char>((b[6] & 0x0F) | 0x40);
+  b[8] = static_cast<unsigned char>((b[8] & 0x3F) | 0x80);
+  char out[37];
+  std::snprintf(out, sizeof out, "%02x%02x%02x%02x-%02x%02x-%02x%02x-%02x%02x-%02x%02x%02x%02x%02x%02x", b[0], b[1],
+                b[2], b[3], b[4], b[5], b[6], b[7], b[8], b[9], b[10], b[11], b[12], b[13], b[14], b[15]);
+  return out;
+}
+}  // namespace
+
+bool SignalKClient::obtain_token(std::chrono::milliseconds timeout) {
+  if (!token_.empty()) return true;
+  token_ = read_first_line(config_.token_file);
+  if (!token_.empty()) return true;
+  if (access_denied_) {
+    error_ = "the Signal K server's administrator denied holdwatch's access request (clientId " + client_id_ +
+             "); remove " + config_.token_file + ".request and restart to ask again";
+    return false;
+  }
+  const std::string request_file = config_.token_file + ".request";
+  if (client_id_.empty()) {
+    const json kept = json::parse(read_first_line(request_file), nullptr, false);
+    if (kept.is_object() && kept.value("clientId", json()).is_string()) {
+      client_id_ = kept["clientId"];
+      if (kept.value("href", json()).is_string()) request_href_ = kept["href"];
+    } else {
+      client_id_ = random_uuid();
+    }
+  }
+  if (request_href_.empty()) {
+    const json body = {{"clientId", client_id_},
+                       {"description", config_.source_label + ": cargo liquefaction alerts"},
+                       {"permissions", "readwrite"}};
+    const HttpResponse r = http_request(config_.host, config_.port, "POST", "/signalk/v1/access/requests", body.dump(),
+                                        "application/json", timeout);
+    const json answer = json::parse(r.body, nullptr, false);
+    if ((r.status != 202 && r.status != 200) || !answer.is_object() || !answer.value("href", json()).is_string()) {
+      error_ = "Signal K device access request refused: " +
+               (r.status ? "HTTP " + std::to_string(r.status) + " " + r.body.substr(0, 200) : r.error);
+      return false;
+    }
+    request_href_ = answer["href"];
+    if (!write_private(request_file, json{{"clientId", client_id_}, {"href", request_href_}}.dump() + "\n", &error_)) {
+      return false;
+    }
+  }
+  const HttpResponse r = http_request(config_.host, config_.port, "GET", request_href_, {}, "application/json", timeout);
+  const json status = json::parse(r.body, nullptr, false);
+  if (r.status == 404) {  // the server forgot it (restarted): ask again
+    request_href_.clear();
+    std::remove(request_file.c_str());
+    error_ = "the Signal K server forgot holdwatch's access request; asking again";
+    return false;
+  }
+  if (!status.is_object()) {
+    error_ = "Signal K access request status: " + (r.status ? "HTTP " + std::to_string(r.status) : r.error);
+    return false;
+  }
+  const json access = status.value("accessRequest", json::object());
+  if (status.value("state", "") != "COMPLETED" || !access.is_object()) {
+    error_ = "waiting for the Signal K server's administrator to approve holdwatch's access request (clientId " +
+             client_id_ + ")";
+    return false;
+  }
+  if (access.value("permission", "") != "APPROVED" || !access.value("token", json()).is_string()) {
+    access_denied_ = true;
+    request_href_.clear();
+    return obtain_token(timeout);  // says denied
+  }
+  if (!write_private(config_.token_file, access["token"].get<std::string>() + "\n", &error_)) return false;
+  token_ = access["token"];
+  std::remove(request_file.c_str());
+  return true;
+}
+
+void SignalKClient::forget_token(const std::string& why) {
+  token_.clear();
+  std::remove(config_.token_file.c_str());
+  error_ = why + "; a new access request follows";
+}
+
 bool SignalKClient::connect(std::chrono::milliseconds timeout) {
-  if (!ws_.connect(config_.host, config_.port, "/signalk/v1/stream?subscribe=none", timeout)) {
+  if (!config_.token_file.empty() && !obtain_token(timeout)) return false;
+  if (!ws_.connect(config_.host, config_.port, "/signalk/v1/stream?subscribe=none", timeout, token_)) {
+    if (!token_.empty() && ws_.error().find("HTTP 401") != std::string::npos) {
+      forget_token("the Signal K server refused holdwatch's token (revoked or expired)");
+      return false;
+    }
     error_ = ws_.error();
     return false;
   }
@@ -280,7 +400,7 @@ bool SignalKClient::connect(std::chrono::milliseconds timeout) {
   // What the server holds of holdwatch's notifications (a restarted bridge's predecessor's, or
   // none from a restarted server). 404: none.
   const HttpResponse r = http_request(config_.host, config_.port, "GET", "/signalk/v1/api/vessels/self/notifications/cargo",
-                                      {}, "application/json", timeout);
+                                      {}, "application/json", timeout, token_);
   if (r.status != 200 && r.status != 404) {
     error_ = "reading the server's notifications: " + (r.status ? "HTTP " + std::to_string(r.status) : r.error);
     ws_.close();

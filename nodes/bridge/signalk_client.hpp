@@ -179,6 +179,11 @@ struct ClientConfig {
   std::string host = "127.0.0.1";  ///< server address (tests: 127.0.0.1 inside their namespace)
   int port = 3000;                 ///< HTTP/WebSocket port
   std::string source_label = "holdwatch";
+  /// Signal K with security on: the file that keeps holdwatch's access token (written 0600).
+  /// Without a token there, connect() makes a device access request (clientId and request kept
+  /// in `<token_file>.request`) and keeps polling it until the server's administrator approves
+  /// it. Empty: no token (a server with its security off).
+  std::string token_file;
 };
 
 /// The live connection. Not thread-safe; call from the node's loop.
@@ -213,6 +218,16 @@ class SignalKClient {
 
  private:
   bool send(const nlohmann::json& delta);
+  /// The token from token_file, or the access request's progress; false with error() while
+  /// there is none yet.
+  bool obtain_token(std::chrono::milliseconds timeout);
+  /// The server refused the token (revoked, expired): forgotten, a new request follows.
+  void forget_token(const std::string& why);
+
+  std::string token_;
+  std::string client_id_;     ///< of the device access request
+  std::string request_href_;  ///< the pending request's status URL
+  bool access_denied_ = false;
 
   std::unique_ptr<AlertSource> owned_;  ///< the adapter when built on an AlertManager
   AlertSource& source_;

@@ -98,7 +98,7 @@ void WebSocketClient::close() {
 }
 
 bool WebSocketClient::connect(const std::string& host, int port, const std::string& target,
-                              std::chrono::milliseconds timeout) {
+                              std::chrono::milliseconds timeout, const std::string& bearer_token) {
   close();
   error_.clear();
   error_code ec;
@@ -110,7 +110,10 @@ bool WebSocketClient::connect(const std::string& host, int port, const std::stri
   auto c = std::make_unique<Connection>();
   auto& tcp = beast::get_lowest_layer(c->ws);
   c->ws.set_option(websocket::stream_base::decorator(
-      [](websocket::request_type& request) { request.set(beast::http::field::user_agent, "holdwatch"); }));
+      [bearer_token](websocket::request_type& request) {
+        request.set(beast::http::field::user_agent, "holdwatch");
+        if (!bearer_token.empty()) request.set(beast::http::field::authorization, "Bearer " + bearer_token);
+      }));
   c->ws.read_message_max(kMaxMessageBytes);
   // The stream's timer bounds connect and handshake together.
   tcp.expires_after(timeout);

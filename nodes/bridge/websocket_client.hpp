@@ -24,9 +24,11 @@ class WebSocketClient {
   WebSocketClient& operator=(const WebSocketClient&) = delete;
 
   /// Connects to host:port (an IPv4 address) and performs the upgrade handshake within
-  /// `timeout`; false with `error()` on failure.
+  /// `timeout` (with an Authorization header when `bearer_token` is set); false with `error()`
+  /// on failure.
   bool connect(const std::string& host, int port, const std::string& target,
-               std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
+               std::chrono::milliseconds timeout = std::chrono::milliseconds(5000),
+               const std::string& bearer_token = {});
   /// False once the server closed, the connection broke or a send failed.
   bool connected() const;
   /// Sends a text message; a failure closes the connection (the caller reconnects).

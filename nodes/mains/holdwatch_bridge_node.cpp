@@ -118,6 +118,14 @@ static void describe_inputs(const hb::BridgeAppConfig& c) {
     std::fprintf(stderr, "holdwatch_bridge: listening on %s without --bridge-allow-acn: ACN from other hosts are refused\n",
                  c.listen->address.c_str());
   }
+  if (c.signalk && c.signalk_config.token_file.empty()) {
+    std::fprintf(stderr,
+                 "holdwatch_bridge: Signal K without --bridge-signalk-token-file: the server's security must be off, "
+                 "and then any client of it can acknowledge or silence holdwatch's alerts\n");
+  } else if (c.signalk) {
+    std::fprintf(stderr, "holdwatch_bridge: Signal K with the token in %s (a device access request when there is none)\n",
+                 c.signalk_config.token_file.c_str());
+  }
 }
 
 static int bridge_main(int argc, char** argv) {

@@ -18,6 +18,7 @@
 
 #include "nodes/bridge/bridge_app.hpp"
 #include "nodes/bridge/http_client.hpp"
+#include "nodes/bridge/websocket_client.hpp"
 #include "nodes/transport/inprocess_transport.hpp"
 #include "process.hpp"
 
@@ -30,9 +31,31 @@ using predictor::AlertState;
 using test_support::ChildProcess;
 using test_support::TempDir;
 
+// The device access request's clientId of holdwatch in these tests (kept in
+// <token_file>.request before the client first runs, as the ACL names it).
+constexpr const char* kHoldwatchClientId = "7d3f7a52-1b7e-4c55-9d0a-holdwatch001";
+
+// The server's security as docs/security.md configures it: users (bcrypt hashes of
+// "<name>-pass", cost 8) and an ACL under which only holdwatch's device writes holdwatch's
+// paths and anyone reads them.
+constexpr const char* kSecurityJson = R"({
+  "allow_readonly": true, "allowDeviceAccessRequests": true, "allowNewUserRegistration": false,
+  "immutableConfig": false, "expiration": "1d", "devices": [],
+  "acls": [{"context": "vessels.self", "resources": [
+    {"paths": ["notifications.cargo.*", "environment.cargo.*"],
+     "permissions": [{"subject": "7d3f7a52-1b7e-4c55-9d0a-holdwatch001", "permission": "write"},
+                     {"subject": "any", "permission": "read"}]},
+    {"paths": ["*"], "permissions": [{"subject": "admin", "permission": "write"}, {"subject": "any", "permission": "read"}]}]}],
+  "secretKey": "0f4c2a9e7b3d5f1a8c6e0b2d4f6a8c0e1f3b5d7a9c1e3f5b7d9a1c3e5f7b9d1a",
+  "users": [
+    {"username": "admin", "type": "admin", "password": "$2a$08$KbvM5tYmJDCbqUQ5nj7mL.QexotNgRZo.6l9fcCs7gzdekDlHd/n2"},
+    {"username": "officer", "type": "readwrite", "password": "$2a$08$PolnRKccWNnZJfYThmN4rOqo9bT8DtOTTgtYUOc5XTMzcwKCTZoYi"},
+    {"username": "viewer", "type": "readonly", "password": "$2a$08$Gi6kTX5.Yts2L7lGnAfRheWWXHXcOWrPppAoINWXsq4BDO/txlNHK"}
+  ]})";
+
 class SignalKServer {
  public:
-  SignalKServer() {
+  explicit SignalKServer(bool secured = false) {
     const std::string entry = HOLDWATCH_SIGNALK_ENTRY;
     struct stat st {};
     if (stat(entry.c_str(), &st) != 0) {
@@ -41,7 +64,9 @@ class SignalKServer {
     }
     std::ofstream(dir_.path() + "/settings.json")
         << R"({"interfaces":{"appstore":false,"mfd_webapp":false,"nmea-tcp":false,"tcp":false},)"
-        << R"("mdns":false,"ssl":false,"pipedProviders":[]})";
+        << R"("mdns":false,"ssl":false,"pipedProviders":[])"
+        << (secured ? R"(,"security":{"strategy":"./tokensecurity"}})" : "}");
+    if (secured) std::ofstream(dir_.path() + "/security.json") << kSecurityJson;
     std::ofstream(dir_.path() + "/baseDeltas.json")
         << R"([{"context":"vessels.self","updates":[{"values":[{"path":"","value":{"name":"TEST","mmsi":"230999999"}}]}]}])";
     port_ = test_support::freeTcpPort();
@@ -57,8 +82,31 @@ class SignalKServer {
     throw std::runtime_error("signalk-server not up within 120 s:\n" + process_.logTail());
   }
   int port() const { return port_; }
-  json get(const std::string& target) const {
-    const HttpResponse r = http_request("127.0.0.1", port_, "GET", target);
+  /// A user's token ("" when the login fails).
+  std::string login(const std::string& user) const {
+    const HttpResponse r = http_request("127.0.0.1", port_, "POST", "/signalk/v1/auth/login",
+                                        json{{"username", user}, {"password", user + "-pass"}}.dump());
+    const json j = json::parse(r.body, nullptr, false);
+    return j.is_object() && j.value("token", json()).is_string() ? j["token"].get<std::string>() : std::string();
+  }
+  /// The administrator approves every pending device access request; how many there were.
+  int approve_access_requests() const {
+    const std::string admin = login("admin");
+    const json pending = get("/skServer/security/access/requests", admin);
+    int approved = 0;
+    for (const json& r : pending.is_array() ? pending : json::array()) {
+      const std::string id = r.value("accessIdentifier", "");
+      const HttpResponse a =
+          http_request("127.0.0.1", port_, "PUT", "/skServer/security/access/requests/" + id + "/approved",
+                       json{{"permissions", "readwrite"}, {"expiration", "1y"}}.dump(), "application/json",
+                       std::chrono::milliseconds(5000), admin);
+      if (a.status == 200) ++approved;
+    }
+    return approved;
+  }
+  json get(const std::string& target, const std::string& token = {}) const {
+    const HttpResponse r = http_request("127.0.0.1", port_, "GET", target, {}, "application/json",
+                                        std::chrono::milliseconds(5000), token);
     if (r.status != 200) return json();
     return json::parse(r.body, nullptr, false);
   }
@@ -70,28 +118,54 @@ class SignalKServer {
   ChildProcess process_;
 };
 
+// The alarm of a hold's liquefied fraction above 0.3 (cleared below 0.2).
+predictor::AlertRule liquefaction_rule(int hold) {
+  predictor::AlertRule r;
+  r.id = "cargo_liquefaction";
+  r.code = 10001;
+  r.instance = hold;
+  r.title = "CARGO LIQUEFACTION HOLD " + std::to_string(hold);
+  r.quantity = "liquefied fraction of hold " + std::to_string(hold);
+  r.priority = AlertPriority::kAlarm;
+  r.threshold = 0.3;
+  r.clear_threshold = 0.2;
+  r.min_on_time = 0;
+  return r;
+}
+
 class SignalKTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    predictor::AlertRule r;
-    r.id = "cargo_liquefaction";
-    r.code = 10001;
-    r.instance = 1;
-    r.title = "CARGO LIQUEFACTION HOLD 1";
-    r.quantity = "liquefied fraction of hold 1";
-    r.priority = AlertPriority::kAlarm;
-    r.threshold = 0.3;
-    r.clear_threshold = 0.2;
-    r.min_on_time = 0;
-    hold1_ = manager_.add_rule(r);
-    r.instance = 2;
-    r.title = "CARGO LIQUEFACTION HOLD 2";
-    r.quantity = "liquefied fraction of hold 2";
-    hold2_ = manager_.add_rule(r);
+    hold1_ = manager_.add_rule(liquefaction_rule(1));
+    hold2_ = manager_.add_rule(liquefaction_rule(2));
+    client_ = std::make_unique<SignalKClient>(manager_, client_config());
+    ASSERT_TRUE(connect_approved(*client_, server_)) << client_->error();
+    officer_ = server_.login("officer");
+    ASSERT_FALSE(officer_.empty());
+  }
+  // holdwatch's side: the server's port, the token file (under the test's state dir) and its
+  // device clientId kept beside it.
+  ClientConfig client_config() {
     ClientConfig c;
     c.port = server_.port();
-    client_ = std::make_unique<SignalKClient>(manager_, c);
-    ASSERT_TRUE(client_->connect()) << client_->error();
+    c.token_file = state_.path() + "/signalk.token";
+    std::ofstream(c.token_file + ".request") << json{{"clientId", kHoldwatchClientId}}.dump() << "\n";
+    return c;
+  }
+  // Connects, the administrator approving holdwatch's access request on the way.
+  static bool connect_approved(SignalKClient& client, const SignalKServer& server) {
+    if (client.connect()) return true;
+    server.approve_access_requests();
+    for (int i = 0; i < 50; ++i) {
+      if (client.connect()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return false;
+  }
+  // A display's command as the officer.
+  HttpResponse display_command(const std::string& notification_id, const std::string& command) {
+    return http_request("127.0.0.1", server_.port(), "POST", "/signalk/v2/api/notifications/" + notification_id + "/" + command,
+                        {}, "application/json", std::chrono::milliseconds(5000), officer_);
   }
   void TearDown() override {
     client_.reset();
@@ -122,9 +196,11 @@ class SignalKTest : public ::testing::Test {
     return false;
   }
 
-  SignalKServer server_;
+  TempDir state_;
+  SignalKServer server_{true};
   predictor::AlertManager manager_;
   std::unique_ptr<SignalKClient> client_;
+  std::string officer_;
   int hold1_ = 0, hold2_ = 0;
 };
 
@@ -234,7 +310,7 @@ TEST_F(SignalKTest, AcknowledgeOnTheDisplayReachesAlertManager) {
   const std::string id = n1["value"]["id"].get<std::string>();
   ASSERT_FALSE(id.empty());
   const HttpResponse ack =
-      http_request("127.0.0.1", server_.port(), "POST", "/signalk/v2/api/notifications/" + id + "/acknowledge");
+      display_command(id, "acknowledge");
   ASSERT_EQ(ack.status, 200) << ack.body << ack.error;
   ASSERT_TRUE(wait_state(hold1_, AlertState::kActiveAcknowledged, 2));
   const json after = wait_for(kNotif1, [](const json& v) { return v["value"]["bamState"] == "active-acknowledged"; });
@@ -254,7 +330,7 @@ TEST_F(SignalKTest, SilenceOnTheDisplayThenTheAlarmSoundsAgain) {
   const json n2 = wait_for(kNotif2, [](const json& v) { return v["value"]["state"] == "alarm"; });
   const std::string id = n2["value"]["id"].get<std::string>();
   const HttpResponse s =
-      http_request("127.0.0.1", server_.port(), "POST", "/signalk/v2/api/notifications/" + id + "/silence");
+      display_command(id, "silence");
   ASSERT_EQ(s.status, 200) << s.body << s.error;
   ASSERT_TRUE(wait_state(hold2_, AlertState::kActiveSilenced, 2));
   wait_for(kNotif2, [](const json& v) { return v["value"]["bamState"] == "active-silenced"; });
@@ -283,7 +359,7 @@ TEST_F(SignalKTest, BridgeNodeForwardsTheDisplaysAcknowledgementAsAck) {
   c.destination = {"127.0.0.1", sink.port()};
   c.holds = {3};
   c.signalk = true;
-  c.signalk_config.port = server_.port();
+  c.signalk_config = client_config();  // the token the fixture's client was given
   BridgeApp bridge(bridge_endpoint, c);
   msg::StabilityWarning w;
   w.header.stamp_ns = 5000000000LL;
@@ -332,8 +408,7 @@ TEST_F(SignalKTest, BridgeNodeForwardsTheDisplaysAcknowledgementAsAck) {
   const json list = wait_for("/signalk/v1/api/vessels/self/environment/cargo/ship/measuredList",
                              [](const json& v) { return v.contains("value"); });
   EXPECT_DOUBLE_EQ(list["value"].get<double>(), *bridge.list().list_rad());
-  const HttpResponse ack = http_request("127.0.0.1", server_.port(), "POST",
-                                        "/signalk/v2/api/notifications/" + n["value"]["id"].get<std::string>() + "/acknowledge");
+  const HttpResponse ack = display_command(n["value"]["id"].get<std::string>(), "acknowledge");
   ASSERT_EQ(ack.status, 200) << ack.body << ack.error;
   for (int i = 0; i < 250 && acks.empty(); ++i) {
     bridge.spinOnce(6);
@@ -430,6 +505,122 @@ TEST(SignalKPaths, PublishedPathsAndUnits) {
   bad.heel_angle_rad_p90.pop_back();
   EXPECT_FALSE(from_forecast(bad).has_value());
   EXPECT_FALSE(from_forecast(nodes::msg::CargoForecast{}).has_value());
+}
+
+// Signal K with security on: holdwatch gets its token through the device access request that
+// the server's administrator approves, keeps it readable by itself only and pushes with it; an
+// acknowledgement from a client without a token or with a read-only one is refused by the server
+// and changes nothing in the alert manager; the officer's reaches it; a restarted client uses the
+// kept token; a revoked one leads to a new request.
+TEST(SignalKSecurity, TokenByAccessRequestAndOnlyAnAuthorisedAcknowledgementCounts) {
+  SignalKServer server(true);
+  const int port = server.port();
+  const std::string admin = server.login("admin"), officer = server.login("officer"), viewer = server.login("viewer");
+  ASSERT_FALSE(admin.empty());
+  ASSERT_FALSE(officer.empty());
+  ASSERT_FALSE(viewer.empty());
+
+  predictor::AlertManager manager;
+  const int hold1 = manager.add_rule(liquefaction_rule(1));
+  TempDir state;
+  ClientConfig config;
+  config.port = port;
+  config.token_file = state.path() + "/signalk.token";
+  std::ofstream(config.token_file + ".request") << json{{"clientId", kHoldwatchClientId}}.dump() << "\n";
+  SignalKClient client(manager, config);
+  EXPECT_FALSE(client.connect());
+  EXPECT_NE(client.error().find("waiting for the Signal K server's administrator"), std::string::npos) << client.error();
+  EXPECT_FALSE(client.connect()) << "still pending";
+
+  // The administrator approves the request (as on the server's admin page).
+  const json requests = server.get("/skServer/security/access/requests", admin);
+  ASSERT_TRUE(requests.is_array() && requests.size() == 1) << requests.dump();
+  EXPECT_EQ(requests[0].value("accessIdentifier", ""), kHoldwatchClientId);
+  ASSERT_EQ(server.approve_access_requests(), 1);
+  bool up = false;
+  for (int i = 0; i < 50 && !up; ++i) {
+    up = client.connect();
+    if (!up) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_TRUE(up) << client.error();
+  struct stat token_stat {};
+  ASSERT_EQ(stat(config.token_file.c_str(), &token_stat), 0);
+  EXPECT_EQ(token_stat.st_mode & 0777, 0600u);
+  EXPECT_GT(token_stat.st_size, 20);
+
+  manager.update(hold1, 1, 0.42, 0, "");
+  ASSERT_TRUE(client.publish_alerts()) << client.error();
+  json note;
+  for (int i = 0; i < 100; ++i) {
+    note = server.get(kNotif1, viewer);
+    if (note.is_object() && note["value"].value("state", "") == "alarm") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_EQ(note["value"].value("state", ""), "alarm") << note.dump();
+  const std::string ack_target = "/signalk/v2/api/notifications/" + note["value"]["id"].get<std::string>() + "/acknowledge";
+  const auto ack_as = [&](const std::string& token) {
+    return http_request("127.0.0.1", port, "POST", ack_target, {}, "application/json", std::chrono::milliseconds(5000),
+                        token)
+        .status;
+  };
+  const auto commands_within = [&](std::chrono::milliseconds how_long) {
+    std::size_t n = 0;
+    const auto end = std::chrono::steady_clock::now() + how_long;
+    while (std::chrono::steady_clock::now() < end) n += client.poll(2, std::chrono::milliseconds(100)).size();
+    return n;
+  };
+  // Without a token and with a read-only one: refused by the server; nothing reaches holdwatch.
+  EXPECT_EQ(ack_as(""), 401);
+  const int readonly_status = ack_as(viewer);
+  EXPECT_TRUE(readonly_status == 401 || readonly_status == 403) << readonly_status;
+  EXPECT_EQ(commands_within(std::chrono::milliseconds(1000)), 0u);
+  EXPECT_EQ(manager.alerts()[static_cast<std::size_t>(hold1)].state, AlertState::kActiveUnacknowledged);
+  // A forged notification in a delta from the officer's own client (the alarm shown as normal
+  // and acknowledged): the ACL gives holdwatch's paths to holdwatch's device alone, so the server
+  // drops it; displays still show the alarm, and holdwatch sees no command.
+  WebSocketClient forger;
+  ASSERT_TRUE(forger.connect("127.0.0.1", port, "/signalk/v1/stream?subscribe=none", std::chrono::milliseconds(5000),
+                             officer))
+      << forger.error();
+  json forged = note["value"];
+  forged["state"] = "normal";
+  forged["status"]["acknowledged"] = true;
+  forged["status"]["acknowledgedAt"] = "2026-12-21T00:00:00.000Z";
+  ASSERT_TRUE(forger.send_text(
+      json{{"context", "vessels.self"},
+           {"updates", json::array({{{"values", json::array({{{"path", "notifications.cargo.hold1.cargoLiquefaction"},
+                                                             {"value", forged}}})}}})}}
+          .dump()));
+  EXPECT_EQ(commands_within(std::chrono::milliseconds(1000)), 0u);
+  EXPECT_EQ(manager.alerts()[static_cast<std::size_t>(hold1)].state, AlertState::kActiveUnacknowledged);
+  const json shown = server.get(kNotif1, viewer);
+  EXPECT_EQ(shown["value"].value("state", ""), "alarm") << shown.dump();
+  EXPECT_FALSE(shown["value"]["status"].value("acknowledged", true)) << shown.dump();
+  // The officer's acknowledgement counts.
+  EXPECT_EQ(ack_as(officer), 200);
+  for (int i = 0; i < 30 && manager.alerts()[static_cast<std::size_t>(hold1)].state != AlertState::kActiveAcknowledged;
+       ++i) {
+    for (const DisplayCommand& c : client.poll(3, std::chrono::milliseconds(100))) {
+      EXPECT_TRUE(c.result.accepted) << c.result.reason;
+    }
+  }
+  EXPECT_EQ(manager.alerts()[static_cast<std::size_t>(hold1)].state, AlertState::kActiveAcknowledged);
+
+  // A restarted bridge reads the kept token: no new request.
+  SignalKClient restarted(manager, config);
+  EXPECT_TRUE(restarted.connect()) << restarted.error();
+  // A token the server no longer knows (as after the administrator revoked it): forgotten, and
+  // a new access request is made.
+  std::ofstream(config.token_file) << "not-a-token\n";
+  SignalKClient revoked(manager, config);
+  EXPECT_FALSE(revoked.connect());
+  EXPECT_NE(revoked.error().find("refused holdwatch's token"), std::string::npos) << revoked.error();
+  EXPECT_FALSE(revoked.connect());
+  EXPECT_NE(revoked.error().find("waiting for the Signal K server's administrator"), std::string::npos)
+      << revoked.error();
+  EXPECT_EQ(server.get("/skServer/security/access/requests", admin).size(), 1u);
+  EXPECT_TRUE(server.process().running()) << server.process().logTail();
+  server.process().stop();
 }
 
 }  // namespace

@@ -11,13 +11,7 @@ namespace {
 namespace fs = std::filesystem;
 namespace nm = nodes::msg;
 
-std::string num(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string num(double v) { return picture_csv_number(v); }
 
 std::string quoted(const std::string& s) {
   std::string out = "\"";
@@ -142,6 +136,14 @@ bool draw_pictures(const std::vector<std::string>& dirs, const std::string& png_
   const int status = ::pclose(pipe);
   if (log) *log = out;
   return status == 0;
+}
+
+std::string picture_csv_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
 }
 
 }  // namespace holdwatch::analysis

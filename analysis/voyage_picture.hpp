@@ -45,6 +45,10 @@ std::string warnings_csv(const std::vector<nodes::msg::StabilityWarning>& warnin
 const char* alert_priority_name(int priority);  ///< "none", "caution", "warning", "alarm"
 const char* alert_state_name(int state);        ///< "normal", "active-unacknowledged", ...
 
+/// A number as the picture's CSV files (and replay.csv) write it: 9 significant digits, "nan",
+/// "inf", "-inf".
+std::string picture_csv_number(double v);
+
 /// Draws DIR/png_name for each of `dirs` with one run of analysis/voyage_picture.py (Debian's
 /// /usr/bin/python3 and matplotlib); `title` empty: each directory's name. Returns false, with
 /// the script's messages in `*log`, when it cannot run or refuses the files.

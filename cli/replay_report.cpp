@@ -16,13 +16,7 @@ namespace nm = nodes::msg;
 
 namespace {
 
-std::string num(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string num(double v) { return analysis::picture_csv_number(v); }
 
 std::string sec(double v) {
   char buf[32];

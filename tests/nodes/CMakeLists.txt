@@ -79,34 +79,26 @@ endif()
 holdwatch_nodes_test(test_nodes_apps SOURCES apps_test.cpp LIBS holdwatch_nodes)
 # Floods of sensor input into the predictor node (10 s of wall time for the live case).
 holdwatch_nodes_test(test_nodes_load SOURCES load_test.cpp LIBS holdwatch_nodes)
+# A test of the node executables over one transport (HOLDWATCH_TEST_TRANSPORT; "dds_secure" is
+# Fast DDS with DDS Security).
+function(holdwatch_node_processes_test name transport source)
+  holdwatch_nodes_test(${name} SERIAL SOURCES ${source} LIBS holdwatch_nodes holdwatch_test_node_middleware)
+  target_compile_definitions(${name} PRIVATE
+    HOLDWATCH_TEST_TRANSPORT="${transport}"
+    HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
+    HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
+  add_dependencies(${name} holdwatch_simulator_node holdwatch_predictor_node)
+endfunction()
 foreach(backend ros lcm dds)
   if(TARGET holdwatch_transport_${backend})
-    holdwatch_nodes_test(test_nodes_processes_${backend} SERIAL SOURCES node_processes_test.cpp
-      LIBS holdwatch_nodes holdwatch_test_node_middleware)
-    target_compile_definitions(test_nodes_processes_${backend} PRIVATE
-      HOLDWATCH_TEST_TRANSPORT="${backend}"
-      HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
-      HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
-    add_dependencies(test_nodes_processes_${backend} holdwatch_simulator_node holdwatch_predictor_node)
+    holdwatch_node_processes_test(test_nodes_processes_${backend} ${backend} node_processes_test.cpp)
     # The middleware going away and coming back during a run (tests/nodes/transport_faults_test.cpp).
-    holdwatch_nodes_test(test_nodes_faults_${backend} SERIAL SOURCES transport_faults_test.cpp
-      LIBS holdwatch_nodes holdwatch_test_node_middleware)
-    target_compile_definitions(test_nodes_faults_${backend} PRIVATE
-      HOLDWATCH_TEST_TRANSPORT="${backend}"
-      HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
-      HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
-    add_dependencies(test_nodes_faults_${backend} holdwatch_simulator_node holdwatch_predictor_node)
+    holdwatch_node_processes_test(test_nodes_faults_${backend} ${backend} transport_faults_test.cpp)
   endif()
 endforeach()
 # The same voyage over DDS with DDS Security: the nodes under their roles' grants.
 if(TARGET holdwatch_transport_dds)
-  holdwatch_nodes_test(test_nodes_processes_dds_secure SERIAL SOURCES node_processes_test.cpp
-    LIBS holdwatch_nodes holdwatch_test_node_middleware)
-  target_compile_definitions(test_nodes_processes_dds_secure PRIVATE
-    HOLDWATCH_TEST_TRANSPORT="dds_secure"
-    HOLDWATCH_SIMULATOR_NODE="$<TARGET_FILE:holdwatch_simulator_node>"
-    HOLDWATCH_PREDICTOR_NODE="$<TARGET_FILE:holdwatch_predictor_node>")
-  add_dependencies(test_nodes_processes_dds_secure holdwatch_simulator_node holdwatch_predictor_node)
+  holdwatch_node_processes_test(test_nodes_processes_dds_secure dds_secure node_processes_test.cpp)
 endif()
 # The nodes' settings from the parameter server: the rules, then rosparam and node processes on a
 # private roscore (tests/nodes/node_parameters_test.cpp).

@@ -174,10 +174,18 @@ YAML::Node YamlReader::raw(const std::string& key) {
   return child(key);
 }
 
+std::string YamlReader::key_name(const YAML::Node& key) const {
+  if (key.IsScalar()) return key.Scalar();
+  // A list or map as a key (`{a: 1}: 2`, or a typo that makes one): yaml-cpp allows it.
+  std::string shown = YAML::Dump(key);
+  if (shown.size() > 40) shown = shown.substr(0, 40) + "...";
+  fail(shown, "is not a key name (a key is a word, not a list or a map)");
+}
+
 std::vector<std::string> YamlReader::keys() const {
   std::vector<std::string> out;
   if (!node_ || !node_.IsMap()) return out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) out.push_back(key_name(kv.first));
   return out;
 }
 
@@ -197,7 +205,7 @@ std::vector<std::pair<double, double>> YamlReader::point_list(const std::string&
 void YamlReader::finish() const {
   if (!node_ || !node_.IsMap()) return;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = key_name(kv.first);
     // A key set to null (e.g. by --set key=null) counts as not given.
     if (!read_.count(key) && !kv.second.IsNull()) fail(key, "unknown key (see launch_configs/scene_template.yaml)");
   }

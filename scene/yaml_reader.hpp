@@ -48,13 +48,15 @@ class YamlReader {
   std::vector<std::pair<double, double>> point_list(const std::string& key);
   /// The value as YAML, unchecked (for a file whose values are themselves scene values).
   YAML::Node raw(const std::string& key);
-  /// The keys of this mapping in file order.
+  /// The keys of this mapping in file order (a list or map used as a key is an error).
   std::vector<std::string> keys() const;
 
   /// Refuses keys that no read asked for.
   void finish() const;
 
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+  /// A key's name; a list or map as the key fails with the reason.
+  std::string key_name(const YAML::Node& key) const;
   std::string path_of(const std::string& key) const;
   const std::string& file() const { return file_; }
 

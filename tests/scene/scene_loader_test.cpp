@@ -60,6 +60,11 @@ TEST(SceneLoader, GoodSceneLoads) {
 }
 
 TEST(SceneLoader, UnknownKey) { expect_error(with("count: 100", "count: 100, colour: red"), "cargo.particles.colour", "unknown key"); }
+// A typo that makes a map of a key (found by fuzz_scene; yaml-cpp accepts it): the key's text and
+// the reason, not yaml-cpp's conversion error escaping.
+TEST(SceneLoader, AMapAsAKeyIsAClearError) {
+  expect_error(with("count: 100", "count: 100, {colour: red}: 1"), "cargo.particles.{colour: red}", "is not a key name");
+}
 TEST(SceneLoader, UnknownTopLevelKey) { expect_error(std::string(kGood) + "waves_please: 1\n", "waves_please", "unknown key"); }
 TEST(SceneLoader, WrongType) { expect_error(with("count: 100", "count: many"), "cargo.particles.count", "integer"); }
 TEST(SceneLoader, WrongTypeMap) { expect_error(with("time: {duration_s: 1.0, dt_s: 1.0e-4}", "time: 5"), "time", "mapping"); }

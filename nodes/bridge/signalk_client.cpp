@@ -11,7 +11,6 @@
 #include <cstring>
 #include <fstream>
 #include <random>
-#include <sstream>
 
 #include "nodes/bridge/http_client.hpp"
 
@@ -312,12 +311,13 @@ bool SignalKClient::obtain_token(std::chrono::milliseconds timeout) {
   if (!token_.empty()) return true;
   token_ = read_first_line(config_.token_file);
   if (!token_.empty()) return true;
-  if (access_denied_) {
-    error_ = "the Signal K server's administrator denied holdwatch's access request (clientId " + client_id_ +
-             "); remove " + config_.token_file + ".request and restart to ask again";
-    return false;
-  }
   const std::string request_file = config_.token_file + ".request";
+  const auto denied = [&] {
+    error_ = "the Signal K server's administrator denied holdwatch's access request (clientId " + client_id_ +
+             "); remove " + request_file + " and restart to ask again";
+    return false;
+  };
+  if (access_denied_) return denied();
   if (client_id_.empty()) {
     const json kept = json::parse(read_first_line(request_file), nullptr, false);
     if (kept.is_object() && kept.value("clientId", json()).is_string()) {
@@ -365,7 +365,7 @@ bool SignalKClient::obtain_token(std::chrono::milliseconds timeout) {
   if (access.value("permission", "") != "APPROVED" || !access.value("token", json()).is_string()) {
     access_denied_ = true;
     request_href_.clear();
-    return obtain_token(timeout);  // says denied
+    return denied();
   }
   if (!write_private(config_.token_file, access["token"].get<std::string>() + "\n", &error_)) return false;
   token_ = access["token"];

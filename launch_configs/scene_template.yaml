@@ -233,6 +233,13 @@ waves:
 #     roll_rate_noise_rad_s: 0.001  # gyro noise std [rad/s]
 #     jerk_density: 2.0e-4          # white-jerk spectral density: the filter's bandwidth [rad^2/s^5]
 #     accel_time_constant_s: 0.1    # low-pass of the specific force [s]
+#   measured_list:            # the IMU roll averaged over whole roll periods: the ship's list,
+#                             # which raises the heel alarm (9105) beside the model's heel
+#                             # (sim_core/predictor/measured_list.hpp)
+#     enabled: true
+#     window_periods: 2             # averaging window in identified roll periods [-]
+#     fallback_window_s: 30         # window while no roll period is identified [s]
+#     max_window_s: 120             # longest window [s]
 # Simulated sensors (physics.md 6, scene/sensor_schema.cpp); need a dynamic hull. What is not
 # named is not built. The simulator node publishes them on /hull/imu and
 # /hold/<hold>/pore_pressure/<index>; each sensor draws from its own seeded stream.

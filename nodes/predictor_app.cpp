@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sim_core/common/constants.hpp"
 #include "sim_core/common/format.hpp"
 
 namespace holdwatch::nodes {
@@ -576,6 +577,9 @@ void PredictorApp::publish_diagnostics(double t_now) {
   kv("before_first_clock", std::to_string(stats_.before_first_clock));
   kv("lost_sensors", id_list(h.lost_sensors));
   kv("stuck_sensors", id_list(h.stuck_sensors));
+  kv("measured_list_deg", h.measured_list.valid ? fmt(h.measured_list.list / kDegree) : "unknown");
+  kv("measured_list_window_s", fmt(h.measured_list.window));
+  kv("list_innovation_deg", h.measured_list.valid ? fmt(h.list_innovation / kDegree) : "unknown");
   kv("roll_model_valid", h.roll_model_valid ? "true" : "false");
   kv("roll_natural_frequency_rad_s", fmt(h.natural_frequency));
   kv("roll_damping_ratio", fmt(h.damping_ratio));

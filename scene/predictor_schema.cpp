@@ -170,6 +170,20 @@ void read_predictor(YamlReader& root, Scene& scene) {
   def.motion_filter.accel_time_constant =
       mf.number("accel_time_constant_s", def.motion_filter.accel_time_constant, Range::positive());
   mf.finish();
+  YamlReader ml = r.map("measured_list");
+  const predictor::MeasuredListDef list_defaults;
+  def.measured_list.enabled = ml.boolean("enabled", list_defaults.enabled);
+  def.measured_list.window_periods =
+      ml.number("window_periods", list_defaults.window_periods, Range::positive());
+  def.measured_list.fallback_window =
+      ml.number("fallback_window_s", list_defaults.fallback_window, Range::positive());
+  def.measured_list.max_window =
+      ml.number("max_window_s", list_defaults.max_window, Range::closed(1.0, 3600.0));
+  ml.finish();
+  if (def.measured_list.fallback_window > def.measured_list.max_window) {
+    throw SceneError(r.file(), "predictor.measured_list.fallback_window_s",
+                     "must not exceed max_window_s");
+  }
   r.finish();
   scene.predictor = def;
 }

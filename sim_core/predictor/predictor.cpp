@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "sim_core/common/constants.hpp"
+#include "sim_core/common/format.hpp"
 #include "sim_core/liquefaction/soil_water.hpp"
 #include "sim_core/predictor/alert_codes.hpp"
 #include "sim_core/stability/heeling_arm.hpp"
@@ -60,7 +61,8 @@ Predictor::Predictor(const PredictorDef& def)
     : def_(def),
       imu_guard_(def.imu_guard),
       motion_filter_(def.motion_filter),
-      roll_id_(def.roll_identification) {
+      roll_id_(def.roll_identification),
+      measured_list_(def.measured_list) {
   if (def_.holds.empty())
     throw std::invalid_argument("the predictor needs at least one monitored hold");
   for (const MonitoredHoldDef& h : def_.holds) {
@@ -139,7 +141,8 @@ void Predictor::add_alert_rules() {
            true, a.heel_forecast_probability, 0.5 * a.heel_forecast_probability, true,
            a.heel_alarm_probability, a.heel_alarm_within);
   rule_heel_ = rule("heel_from_cargo_shift", code(AlertCode::kHeelFromCargoShift), 0,
-                    "HEEL FROM CARGO SHIFT", "static heel from the cargo shift", "rad",
+                    "HEEL FROM CARGO SHIFT",
+                    "static heel from the cargo shift, or the measured list where larger", "rad",
                     AlertPriority::kAlarm, true, a.heel_limit, 0.8 * a.heel_limit);
   rule_residual_ =
       rule("residual_stability", code(AlertCode::kResidualStability), 0, "RESIDUAL STABILITY LOW",
@@ -159,6 +162,7 @@ GuardResult Predictor::on_imu(const ImuInput& s, double now) {
     axis_acceleration_.clear();
     axis_next_ = 0;
     axis_next_time_ = -1e300;
+    measured_list_.reset();
   }
   const MotionEstimate e =
       motion_filter_.update(s.stamp, s.roll, s.roll_rate, s.accel_y, s.accel_z);
@@ -182,6 +186,7 @@ GuardResult Predictor::on_imu(const ImuInput& s, double now) {
   }
   ++knots_;
   roll_id_.add(s.stamp, e.roll);
+  measured_list_.add(s.stamp, e.roll);
   if (k.has_accel && def_.forecast.enabled) record_axis_acceleration(k);
   return r;
 }
@@ -282,6 +287,7 @@ void Predictor::update_nowcast() {
     mass += n.cargo_mass;
   }
   assessment_ = assess_moment(moment, mass > 0 ? dy / mass : 0, mass > 0 ? dz / mass : 0, mass);
+  update_measured_list();
 }
 
 Assessment Predictor::assess_moment(double total_moment, double dy, double dz, double mass) const {
@@ -292,6 +298,7 @@ Assessment Predictor::assess_moment(double total_moment, double dy, double dz, d
   const stability::HeelingArm toward = arm.toward_positive();
   const stability::StaticHeel heel = stability::static_heel_angle(def_.ship.gz, toward);
   a.heel = heel.angle;
+  a.heel_side = arm.arm(0.0) < 0 ? -1 : 1;
   a.capsizes = !heel.found;
   a.residual_area = stability::residual_area(def_.ship.gz, toward, def_.ship.flooding_angle).area;
   a.is_code = stability::assess_is_code(def_.ship.gz, def_.ship.flooding_angle);
@@ -439,12 +446,28 @@ void Predictor::assess(double t) {
     std::snprintf(cause, sizeof cause, "forecast of %d members over %.0f s", f.members, f.horizon);
     if (f.valid) alerts_.update(rule_forecast_[i], t, p, std::max(0.0, ttb), cause);
   }
+  update_measured_list();
   const Assessment& a = assessment_;
   char cause[200];
   std::snprintf(cause, sizeof cause, "total cargo moment %.3g N m, Grain Code heel %s",
                 a.total_cargo_moment,
                 a.grain_code.heel_angle.pass ? "within limit" : "beyond limit");
-  alerts_.update(rule_heel_, t, a.capsizes ? kPi : a.heel, kInf, cause);
+  // The heel alarm watches the model's heel and the measured list, whichever is larger: a
+  // shift that has happened raises it at once, whatever the model thinks.
+  const double model_heel = a.capsizes ? kPi : a.heel;
+  const double measured = a.measured_list.valid ? std::abs(a.measured_list.list) : 0.0;
+  char heel_cause[240];
+  if (measured > model_heel) {
+    std::snprintf(heel_cause, sizeof heel_cause,
+                  "measured list %.1f deg to %s (IMU roll over %.0f s); model heel %.1f deg",
+                  measured / kDegree, a.measured_list.list < 0 ? "port" : "starboard",
+                  a.measured_list.window, model_heel / kDegree);
+  } else {
+    std::snprintf(heel_cause, sizeof heel_cause, "%s; measured list %s", cause,
+                  a.measured_list.valid ? (fmt(a.measured_list.list / kDegree, 2) + " deg").c_str()
+                                        : "not yet known");
+  }
+  alerts_.update(rule_heel_, t, std::max(model_heel, measured), kInf, heel_cause);
   alerts_.update(rule_residual_, t, a.residual_area, kInf, cause);
   alerts_.update(rule_is_code_, t, a.is_code.all_pass ? 0.0 : 1.0, kInf,
                  "current loading condition");
@@ -719,8 +742,19 @@ ForecastResult Predictor::forecast(int members) {
   return out;
 }
 
+void Predictor::update_measured_list() {
+  Assessment& a = assessment_;
+  const RollModelEstimate roll = roll_id_.estimate();
+  a.measured_list =
+      measured_list_.estimate(measured_list_.window_for(roll.valid ? roll.natural_frequency : 0.0));
+  a.list_innovation =
+      a.measured_list.valid && !a.capsizes ? a.measured_list.list - a.heel_side * a.heel : 0.0;
+}
+
 PredictorHealth Predictor::health(double now) const {
   PredictorHealth h;
+  h.measured_list = assessment_.measured_list;
+  h.list_innovation = assessment_.list_innovation;
   h.imu_accepted = imu_guard_.counters().accepted;
   h.imu_rejected = imu_guard_.counters().rejected;
   h.last_imu_issue = imu_guard_.counters().last_issue;

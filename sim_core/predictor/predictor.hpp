@@ -46,6 +46,7 @@
 #include "sim_core/liquefaction/cargo_liquefaction.hpp"
 #include "sim_core/predictor/alert_manager.hpp"
 #include "sim_core/predictor/input_guard.hpp"
+#include "sim_core/predictor/measured_list.hpp"
 #include "sim_core/predictor/motion_filter.hpp"
 #include "sim_core/predictor/roll_identification.hpp"
 #include "sim_core/stability/criteria.hpp"
@@ -129,6 +130,7 @@ struct PredictorDef {
   ImuGuardDef imu_guard;
   PressureGuardDef pressure_guard;
   MotionFilterDef motion_filter;
+  MeasuredListDef measured_list;
   bool use_accelerometer = true;
   double gravity = 9.81;
 };
@@ -148,12 +150,19 @@ struct HoldNowcast {
 };
 
 struct Assessment {
-  double heel = 0;  ///< static heel from the cargo shift [rad] (pi: none)
+  double heel = 0;    ///< static heel from the cargo shift [rad] (pi: none)
+  int heel_side = 1;  ///< +1: the shift heels to positive roll (starboard down), -1: to port
   bool capsizes = false;
   double residual_area = 0;  ///< [m rad]
   stability::IsCodeResult is_code;
   stability::GrainCodeResult grain_code;
   double total_cargo_moment = 0;  ///< [N m]
+  /// The IMU's mean roll over whole roll periods (measured_list.hpp), signed [rad].
+  ListEstimate measured_list;
+  /// Measured list minus the model's signed heel [rad] (0 while either is missing): what the
+  /// model does not explain, i.e. the unmonitored holds' shift (taken as settled), wind,
+  /// ballast, or the model's own error.
+  double list_innovation = 0;
 };
 
 struct Percentiles {
@@ -189,6 +198,8 @@ struct PredictorHealth {
   InputIssue last_imu_issue = InputIssue::kNone;
   std::vector<int> lost_sensors;  ///< hold * 100 + index of sensors lost now
   std::vector<int> stuck_sensors;
+  ListEstimate measured_list;
+  double list_innovation = 0;  ///< [rad], see Assessment
   bool roll_model_valid = false;
   double natural_frequency = 0, damping_ratio = 0;
   double nowcast_lag = 0;  ///< newest IMU stamp minus nowcast time [s]
@@ -271,6 +282,7 @@ class Predictor {
   NearSensor model_near_sensor(std::size_t hold, const SensorPlacement& s) const;
   void nudge(std::size_t hold, const SensorPlacement& s, double measured_gauge, double dt);
   void add_alert_rules();
+  void update_measured_list();
 
   PredictorDef def_;
   std::vector<HoldRuntime> holds_;
@@ -282,6 +294,7 @@ class Predictor {
   ImuGuard imu_guard_;
   MotionFilter motion_filter_;
   RollIdentifier roll_id_;
+  MeasuredList measured_list_;
   ImuKnot prev_, last_;
   int knots_ = 0;
   // Roll-axis acceleration (world frame, gravity removed) from the filtered specific force,

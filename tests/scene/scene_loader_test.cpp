@@ -271,6 +271,23 @@ TEST(PredictorSchema, HeelAlarmEscalatesTheHeelForecastWarningSoItsProbabilityIs
   }
 }
 
+TEST(PredictorSchema, MeasuredListKeysAreReadAndAFallbackBeyondTheLongestWindowIsRefused) {
+  const std::string s1 = kSourceDir + "/launch_configs/scenes/s1_supramax_heel.yaml";
+  const Scene s = load_scene(s1, {parse_override("predictor.measured_list.window_periods=3"),
+                                  parse_override("predictor.measured_list.enabled=false")});
+  ASSERT_TRUE(s.predictor);
+  EXPECT_EQ(s.predictor->measured_list.window_periods, 3.0);
+  EXPECT_FALSE(s.predictor->measured_list.enabled);
+  EXPECT_EQ(load_scene(s1).predictor->measured_list.fallback_window, 30.0);
+  try {
+    load_scene(s1, {parse_override("predictor.measured_list.fallback_window_s=200")});
+    FAIL() << "expected an error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key_path(), "predictor.measured_list.fallback_window_s") << e.what();
+    EXPECT_NE(e.reason().find("max_window_s"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace holdwatch::scene
 

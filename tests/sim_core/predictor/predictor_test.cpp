@@ -7,9 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "sim_core/common/constants.hpp"
 #include "sim_core/common/random.hpp"
 #include "sim_core/liquefaction/cargo_liquefaction.hpp"
+#include "sim_core/predictor/alert_codes.hpp"
 #include "tests/support/dem_scenes.hpp"
 
 namespace holdwatch::predictor {
@@ -169,19 +172,20 @@ TEST(Predictor, AssimilationCorrectsAMoistureThreePointsTooHigh) {
 
 // A randomly rolling container (linear oscillator driven by noise) for the forecast tests.
 void feed_random_roll(Predictor& p, double seconds, double& t, Random& rng, double& phi,
-                      double& rate) {
+                      double& rate, double list = 0, double excitation = 3.0) {
   const double wn = 2 * 3.14159265 * 0.8, zeta = 0.08, dt = 0.002;
   const int per_sample = 5;
   long k = 0;
   const double t_end = t + seconds;
   while (t < t_end) {
-    const double acc = 3.0 / std::sqrt(dt) * rng.normal() - 2 * zeta * wn * rate - wn * wn * phi;
+    const double acc =
+        excitation / std::sqrt(dt) * rng.normal() - 2 * zeta * wn * rate - wn * wn * phi;
     rate += dt * acc;
     phi += dt * rate;
     t += dt;
     if (++k % per_sample == 0) {
       dem::HoldKinematics kin;
-      kin.roll = phi;
+      kin.roll = list + phi;
       kin.roll_rate = rate;
       p.on_imu(imu_at(t, kin), t);
       p.advance();
@@ -312,6 +316,70 @@ TEST(Predictor, DryCargoInCalmMotionRaisesNoLiquefactionAlert) {
     EXPECT_NE(a.id, "cargo_liquefied");
   }
   EXPECT_EQ(p.nowcast()[0].liquefied_fraction, 0.0);
+}
+
+std::optional<Alert> active_alert(const Predictor& p, AlertCode c) {
+  for (const Alert& a : p.alerts().active()) {
+    if (a.code == code(c)) return a;
+  }
+  return std::nullopt;
+}
+
+// Excitation of a roll of about 3 deg standard deviation (the forecast tests' is about 27 deg,
+// whose mean over two periods would scatter by about 4 deg).
+constexpr double kModerateRoll = 0.3;
+
+TEST(Predictor, AMeasuredListBeyondTheLimitRaisesTheHeelAlarmWhateverTheModelSays) {
+  // A dry hold whose model cannot explain a 15 deg list: wind, an unmonitored hold's shift, or
+  // cargo the model missed. The IMU's mean roll raises the heel alarm on its own.
+  Predictor p(v4_predictor(0.5, false));
+  Random rng(21);
+  double t = 0, phi = 0, rate = 0;
+  const double list = -15 * kDegree;
+  for (int k = 0; k < 12; ++k) {
+    feed_random_roll(p, 1, t, rng, phi, rate, list, kModerateRoll);
+    p.assess(t);
+  }
+  const Assessment& a = p.assessment();
+  ASSERT_TRUE(a.measured_list.valid);
+  EXPECT_NEAR(a.measured_list.list, list, 1.5 * kDegree);
+  EXPECT_LT(a.heel, 5 * kDegree) << "the model's own heel stays small";
+  const std::optional<Alert> heel = active_alert(p, AlertCode::kHeelFromCargoShift);
+  ASSERT_TRUE(heel.has_value());
+  EXPECT_EQ(heel->priority, AlertPriority::kAlarm);
+  EXPECT_NE(heel->cause.find("measured list"), std::string::npos) << heel->cause;
+  EXPECT_NE(heel->cause.find("port"), std::string::npos) << heel->cause;
+  const PredictorHealth h = p.health(t);
+  EXPECT_NEAR(h.list_innovation, a.measured_list.list - a.heel_side * a.heel, 1e-12);
+  EXPECT_LT(h.list_innovation, -10 * kDegree);
+}
+
+TEST(Predictor, AMeasuredListWithinTheLimitRaisesNothingAndShowsAsTheInnovation) {
+  Predictor p(v4_predictor(0.5, false));
+  Random rng(22);
+  double t = 0, phi = 0, rate = 0;
+  const double list = 4 * kDegree;
+  for (int k = 0; k < 12; ++k) {
+    feed_random_roll(p, 1, t, rng, phi, rate, list, kModerateRoll);
+    p.assess(t);
+  }
+  EXPECT_FALSE(active_alert(p, AlertCode::kHeelFromCargoShift).has_value());
+  const PredictorHealth h = p.health(t);
+  ASSERT_TRUE(h.measured_list.valid);
+  EXPECT_NEAR(h.measured_list.list, list, 1.5 * kDegree);
+  EXPECT_NEAR(h.list_innovation,
+              h.measured_list.list - p.assessment().heel_side * p.assessment().heel, 1e-12);
+  // Switched off, the list is neither estimated nor used.
+  PredictorDef off = v4_predictor(0.5, false);
+  off.measured_list.enabled = false;
+  Predictor q(off);
+  t = 0;
+  for (int k = 0; k < 4; ++k) {
+    feed_random_roll(q, 1, t, rng, phi, rate, -20 * kDegree, kModerateRoll);
+    q.assess(t);
+  }
+  EXPECT_FALSE(q.health(t).measured_list.valid);
+  EXPECT_FALSE(active_alert(q, AlertCode::kHeelFromCargoShift).has_value());
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "cli/plot.hpp"
 #include "cli/stability_sweep.hpp"
+#include "nodes/member_threads.hpp"
 #include "scene/scene.hpp"
 #include "sim_core/common/constants.hpp"
 #include "sim_core/hull/roll_model.hpp"
@@ -300,12 +301,13 @@ int forecast_command(const std::vector<std::string>& args) {
               e.natural_frequency, 2 * kPi / s.hull->roll_period, e.damping_ratio);
   const auto f1 = Clock::now();
   const std::clock_t c1 = std::clock();
-  const predictor::ForecastResult r1 = p.forecast(1);  // one member runs on one thread
+  const predictor::MemberExecutor executor = nodes::member_threads(s.predictor->forecast.threads);
+  const predictor::ForecastResult r1 = p.forecast(1, executor);  // one member, one thread
   const double one_wall = std::chrono::duration<double>(Clock::now() - f1).count();
   const double one_cpu = static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC;
   const auto f8 = Clock::now();
   const std::clock_t c8 = std::clock();
-  const predictor::ForecastResult r8 = p.forecast(8);
+  const predictor::ForecastResult r8 = p.forecast(8, executor);
   const double eight_wall = std::chrono::duration<double>(Clock::now() - f8).count();
   const double eight_cpu = static_cast<double>(std::clock() - c8) / CLOCKS_PER_SEC;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());

@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "nodes/member_threads.hpp"
 #include "sim_core/common/constants.hpp"
 #include "sim_core/common/format.hpp"
 
@@ -350,7 +351,8 @@ void PredictorApp::after_input(double t_now, bool imu_used) {
         t - last_forecast_start_ >= period) {
       last_forecast_start_ = t;
       if (config_.deterministic) {
-        predictor::ForecastResult f = predictor_.forecast();
+        predictor::ForecastResult f =
+            predictor_.forecast(0, member_threads(predictor_.def().forecast.threads));
         stats_.last_forecast_wall_s = f.wall_seconds;
         stats_.forecast_members = f.members;
         stats_.forecast_members_diverged += static_cast<std::uint64_t>(f.diverged);
@@ -392,8 +394,9 @@ void PredictorApp::tick(double t_now) {
 void PredictorApp::start_forecast() {
   auto snapshot = std::make_shared<predictor::Predictor>(predictor_);
   const int members = forecast_members_next_;
-  forecast_future_ =
-      std::async(std::launch::async, [snapshot, members] { return snapshot->forecast(members); });
+  forecast_future_ = std::async(std::launch::async, [snapshot, members] {
+    return snapshot->forecast(members, member_threads(snapshot->def().forecast.threads));
+  });
   forecast_in_flight_ = true;
 }
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
 #include "sim_core/common/constants.hpp"
 #include "sim_core/common/format.hpp"
@@ -500,7 +499,7 @@ void Predictor::take_forecast(const ForecastResult& f) {
   forecast_ = f;
 }
 
-ForecastResult Predictor::forecast(int members) {
+ForecastResult Predictor::forecast(int members, const MemberExecutor& executor) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const ForecastDef& fd = def_.forecast;
@@ -666,14 +665,7 @@ ForecastResult Predictor::forecast(int members) {
       if (t + 1e-9 >= out.times[static_cast<std::size_t>(next_sample)]) record(next_sample++);
     }
   };
-  const int threads = std::max(1, std::min(fd.threads, m_count));
-  std::vector<std::thread> pool;
-  for (int w = 0; w < threads; ++w) {
-    pool.emplace_back([&, w] {
-      for (int m = w; m < m_count; m += threads) run_member(m);
-    });
-  }
-  for (std::thread& th : pool) th.join();
+  executor(m_count, run_member);
 
   // Percentiles and crossings over the members that stayed finite.
   const std::size_t launched = series.size();

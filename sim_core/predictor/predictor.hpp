@@ -32,7 +32,8 @@
 //   cargo does not); each member's heel is that of its shift averaged over one identified roll
 //   period (a settled shift, not the sway within a cycle); percentiles over members and
 //   threshold crossings (probability, time).
-//   Members run on up to `threads` threads; results depend only on the state and the seeds.
+//   Members run on the executor the caller gives (member_executor.hpp; sim_core starts no
+//   thread); results depend only on the state and the seeds.
 // * Assessment: heeling arm from the cargo CoG shift of every monitored hold (ship scale),
 //   static heel, residual area, IS Code on the current condition, Grain Code cargo-shift
 //   criteria; alert rules over nowcast and forecast.
@@ -47,6 +48,7 @@
 #include "sim_core/predictor/alert_manager.hpp"
 #include "sim_core/predictor/input_guard.hpp"
 #include "sim_core/predictor/measured_list.hpp"
+#include "sim_core/predictor/member_executor.hpp"
 #include "sim_core/predictor/motion_filter.hpp"
 #include "sim_core/predictor/roll_identification.hpp"
 #include "sim_core/stability/criteria.hpp"
@@ -88,7 +90,7 @@ struct ForecastDef {
   double horizon = 120;  ///< [s]
   double period = 30;    ///< time between forecast starts [s]
   int members = 8;
-  int threads = 2;
+  int threads = 2;  ///< threads the node's executor runs members on (nodes/member_threads.hpp)
   std::uint64_t seed = 1;
   double output_step = 2.0;  ///< sampling of the forecast series [s]
   double shift_window =
@@ -226,8 +228,9 @@ class Predictor {
   /// Evaluates alert rules at time t (nowcast and the latest forecast).
   void assess(double t);
   /// Runs a forecast from the current nowcast now (synchronously; the caller decides the
-  /// thread). `members` <= 0 uses the definition's count.
-  ForecastResult forecast(int members = 0);
+  /// thread, and the executor the threads its members run on). `members` <= 0 uses the
+  /// definition's count.
+  ForecastResult forecast(int members = 0, const MemberExecutor& executor = run_members_in_turn);
   /// Forecast due at time t (period elapsed since the last start)?
   bool forecast_due(double t) const;
   void take_forecast(const ForecastResult& f);

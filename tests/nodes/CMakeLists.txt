@@ -76,7 +76,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bridge/CMakeLists.txt)
 endif()
 # The node apps in-process (voyage, conversions, bad input) and the node processes over each
 # real transport (tests/nodes/node_processes_test.cpp, compiled once per transport).
-holdwatch_nodes_test(test_nodes_apps SOURCES apps_test.cpp LIBS holdwatch_nodes)
+holdwatch_nodes_test(test_nodes_apps SOURCES apps_test.cpp member_threads_test.cpp LIBS holdwatch_nodes)
 # Floods of sensor input into the predictor node (10 s of wall time for the live case).
 holdwatch_nodes_test(test_nodes_load SOURCES load_test.cpp LIBS holdwatch_nodes)
 # A test of the node executables over one transport (HOLDWATCH_TEST_TRANSPORT; "dds_secure" is

@@ -55,20 +55,6 @@ msg::AlertState to_msg(predictor::AlertState s) {
   return msg::AlertState::kNormal;
 }
 
-predictor::AckCommand to_core(msg::AckCommand c) {
-  switch (c) {
-    case msg::AckCommand::kAcknowledge:
-      return predictor::AckCommand::kAcknowledge;
-    case msg::AckCommand::kSilence:
-      return predictor::AckCommand::kSilence;
-    case msg::AckCommand::kTransfer:
-      return predictor::AckCommand::kTransferResponsibility;
-    case msg::AckCommand::kRequestRepeat:
-      return predictor::AckCommand::kRequestRepeat;
-  }
-  return predictor::AckCommand::kAcknowledge;
-}
-
 std::string snake(const std::string& s) {
   std::string out;
   for (char c : s) out += (c == ' ') ? '_' : c;
@@ -136,6 +122,21 @@ predictor::ImuInput PredictorApp::to_imu_input(const msg::Imu& m, msg::TimeNs or
   in.accel_z = m.linear_acceleration_m_s2.z;
   in.orientation_covariance0 = m.orientation_covariance_rad2[0];
   return in;
+}
+
+predictor::AckCommand PredictorApp::to_core(msg::AckCommand c) {
+  switch (c) {
+    case msg::AckCommand::kAcknowledge:
+      return predictor::AckCommand::kAcknowledge;
+    case msg::AckCommand::kSilence:
+      return predictor::AckCommand::kSilence;
+    case msg::AckCommand::kTransfer:
+      return predictor::AckCommand::kTransferResponsibility;
+    case msg::AckCommand::kRequestRepeat:
+      return predictor::AckCommand::kRequestRepeat;
+  }
+  // A value outside the enum must never acknowledge or silence an alarm: a repeat is harmless.
+  return predictor::AckCommand::kRequestRepeat;
 }
 
 msg::StabilityWarning PredictorApp::to_warning(const predictor::Alert& a, msg::TimeNs stamp_ns) {

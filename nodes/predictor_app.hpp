@@ -140,6 +140,8 @@ class PredictorApp {
   /// The conversions the node uses (exposed for tests).
   static predictor::ImuInput to_imu_input(const msg::Imu& m, msg::TimeNs origin_ns);
   static msg::StabilityWarning to_warning(const predictor::Alert& a, msg::TimeNs stamp_ns);
+  /// The alert manager's command for a /stability/ack command.
+  static predictor::AckCommand to_core(msg::AckCommand c);
 
  private:
   struct Input {

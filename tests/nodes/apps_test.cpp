@@ -141,3 +141,15 @@ TEST(PredictorApp, AcknowledgementReachesTheAlertManager) {
   EXPECT_EQ(app.stats().acks, 2u);
   EXPECT_EQ(app.stats().acks_refused, 2u);
 }
+
+TEST(PredictorApp, AnAckCommandOutsideTheEnumOnlyAsksForARepeat) {
+  EXPECT_EQ(hn::PredictorApp::to_core(msg::AckCommand::kAcknowledge),
+            holdwatch::predictor::AckCommand::kAcknowledge);
+  EXPECT_EQ(hn::PredictorApp::to_core(msg::AckCommand::kTransfer),
+            holdwatch::predictor::AckCommand::kTransferResponsibility);
+  // A damaged command must never acknowledge or silence an alarm.
+  EXPECT_EQ(hn::PredictorApp::to_core(static_cast<msg::AckCommand>(0)),
+            holdwatch::predictor::AckCommand::kRequestRepeat);
+  EXPECT_EQ(hn::PredictorApp::to_core(static_cast<msg::AckCommand>(99)),
+            holdwatch::predictor::AckCommand::kRequestRepeat);
+}

@@ -1,6 +1,6 @@
 // The predictor's side of the in-process bus for the bridge node's app tests, reduced to its
 // alert manager: publishes changed alerts as PredictorApp does (PredictorApp::to_warning) and
-// applies /stability/ack to the manager.
+// applies /stability/ack to the manager (PredictorApp::to_core).
 #pragma once
 
 #include <memory>
@@ -16,26 +16,12 @@ namespace holdwatch::bridge::test {
 namespace msg = nodes::msg;
 namespace tr = nodes::transport;
 
-inline predictor::AckCommand to_core(msg::AckCommand c) {
-  switch (c) {
-    case msg::AckCommand::kAcknowledge:
-      return predictor::AckCommand::kAcknowledge;
-    case msg::AckCommand::kSilence:
-      return predictor::AckCommand::kSilence;
-    case msg::AckCommand::kTransfer:
-      return predictor::AckCommand::kTransferResponsibility;
-    case msg::AckCommand::kRequestRepeat:
-      return predictor::AckCommand::kRequestRepeat;
-  }
-  return predictor::AckCommand::kRequestRepeat;
-}
-
 struct PredictorSide {
   explicit PredictorSide(const std::shared_ptr<tr::InProcessBus>& bus) : endpoint(bus) {
     endpoint.advertise(tr::topics::stabilityWarning());
     endpoint.subscribe(tr::topics::stabilityAck(), [this](const msg::StabilityAck& a) {
       acks.push_back(a);
-      manager.command(a.alert_id, a.instance, to_core(a.command), t);
+      manager.command(a.alert_id, a.instance, nodes::PredictorApp::to_core(a.command), t);
       publish_changed();
     });
   }

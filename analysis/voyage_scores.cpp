@@ -488,7 +488,7 @@ PopulationScores score_population(const std::vector<const RunRecord*>& runs) {
     hours += r.simulated_s / 3600.0;
     std::array<bool, 4> any{};
     for (const AlertEpisode& a : r.alerts) {
-      if (a.alert_id == predictor::code(predictor::AlertCode::kSensorLost)) {
+      if (predictor::is_sensor_alert(a.alert_id)) {
         ++sensor_cautions;
         continue;
       }

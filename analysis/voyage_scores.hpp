@@ -18,7 +18,7 @@
 //   crossed within the forecast horizon after that time: 9101 against the hold's onset, 9102 and
 //   9103 the hold's liquefied fraction, 9104-9107 the heel. An episode whose horizon runs past
 //   the end of an uncrossed voyage is "unconfirmed", counted apart, never as false. Sensor
-//   cautions (9201, a sensor lost) are counted per 100 h but not judged.
+//   cautions (9201 a sensor lost, 9202 a sensor suspect) are counted per 100 h but not judged.
 //   `false_<priority>s_per_100h` = false episodes / voyage hours x 100;
 //   `voyages_with_false_<priority>` counts runs with any.
 // * Lead time = truth crossing - the first alert still standing at the crossing (liquefaction:

@@ -233,6 +233,14 @@ waves:
 #     roll_rate_noise_rad_s: 0.001  # gyro noise std [rad/s]
 #     jerk_density: 2.0e-4          # white-jerk spectral density: the filter's bandwidth [rad^2/s^5]
 #     accel_time_constant_s: 0.1    # low-pass of the specific force [s]
+#   sensor_check:             # transducers that disagree with their hold's others are suspect
+#                             # (caution 9202) and left out of the assimilation until they agree
+#                             # (sim_core/predictor/sensor_check.hpp)
+#     enabled: true
+#     window_s: 20                  # time constant of a sensor's mean innovation [s]
+#     suspect_innovation_pa: 400    # its mean minus the others' beyond this ... [Pa]
+#     suspect_after_s: 20           # ... this long: suspect [s]
+#     agree_after_s: 60             # within half the limit this long: trusted again [s]
 #   measured_list:            # the IMU roll averaged over whole roll periods: the ship's list,
 #                             # which raises the heel alarm (9105) beside the model's heel
 #                             # (sim_core/predictor/measured_list.hpp)

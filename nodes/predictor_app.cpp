@@ -533,10 +533,10 @@ void PredictorApp::publish_diagnostics(double t_now) {
   const transport::TransportStats link = transport_.stats();
   const std::uint64_t refused_now = link.rejected - transport_rejected_at_last_diagnostics_;
   transport_rejected_at_last_diagnostics_ = link.rejected;
-  const bool warn = !h.lost_sensors.empty() || !h.stuck_sensors.empty() || !degraded_.empty() ||
-                    stats_.late_dropped > 0 || stats_.imu_rejected > 0 ||
-                    stats_.pressure_rejected > 0 || stats_.buffer_overflow_dropped > 0 ||
-                    dropped_now > 0 || refused_now > 0;
+  const bool warn = !h.lost_sensors.empty() || !h.stuck_sensors.empty() ||
+                    !h.suspect_sensors.empty() || !degraded_.empty() || stats_.late_dropped > 0 ||
+                    stats_.imu_rejected > 0 || stats_.pressure_rejected > 0 ||
+                    stats_.buffer_overflow_dropped > 0 || dropped_now > 0 || refused_now > 0;
   s.level = unhealthy ? msg::DiagnosticLevel::kError
             : warn    ? msg::DiagnosticLevel::kWarn
                       : msg::DiagnosticLevel::kOk;
@@ -544,8 +544,11 @@ void PredictorApp::publish_diagnostics(double t_now) {
       unhealthy                  ? "a hold model is not healthy"
       : !h.lost_sensors.empty()  ? "pore-pressure sensors lost: " + id_list(h.lost_sensors)
       : !h.stuck_sensors.empty() ? "pore-pressure sensors stuck: " + id_list(h.stuck_sensors)
-      : !degraded_.empty()       ? degraded_
-      : dropped_now > 0          ? "input dropped: " + std::to_string(dropped_now) +
+      : !h.suspect_sensors.empty()
+          ? "pore-pressure sensors suspect, left out of the assimilation: " +
+                id_list(h.suspect_sensors)
+      : !degraded_.empty() ? degraded_
+      : dropped_now > 0    ? "input dropped: " + std::to_string(dropped_now) +
                               " samples since the last status (flood, late or buffer full)"
       : refused_now > 0 ? "messages refused by the transport: " + std::to_string(refused_now) +
                               " since the last status (" + link.last_rejection + ")"
@@ -581,6 +584,11 @@ void PredictorApp::publish_diagnostics(double t_now) {
   kv("before_first_clock", std::to_string(stats_.before_first_clock));
   kv("lost_sensors", id_list(h.lost_sensors));
   kv("stuck_sensors", id_list(h.stuck_sensors));
+  kv("suspect_sensors", id_list(h.suspect_sensors));
+  kv("sensor_suspicions", std::to_string(h.sensor_suspicions));
+  for (const auto& [id, innovation] : h.sensor_innovation) {
+    kv("innovation_pa_" + std::to_string(id), fmt(innovation));
+  }
   kv("measured_list_deg", h.measured_list.valid ? fmt(h.measured_list.list / kDegree) : "unknown");
   kv("measured_list_window_s", fmt(h.measured_list.window));
   kv("list_innovation_deg", h.measured_list.valid ? fmt(h.list_innovation / kDegree) : "unknown");

@@ -170,6 +170,17 @@ void read_predictor(YamlReader& root, Scene& scene) {
   def.motion_filter.accel_time_constant =
       mf.number("accel_time_constant_s", def.motion_filter.accel_time_constant, Range::positive());
   mf.finish();
+  YamlReader sc = r.map("sensor_check");
+  const predictor::SensorCheckDef check_defaults;
+  def.sensor_check.enabled = sc.boolean("enabled", check_defaults.enabled);
+  def.sensor_check.window = sc.number("window_s", check_defaults.window, Range::positive());
+  def.sensor_check.suspect_innovation =
+      sc.number("suspect_innovation_pa", check_defaults.suspect_innovation, Range::positive());
+  def.sensor_check.suspect_after =
+      sc.number("suspect_after_s", check_defaults.suspect_after, Range::non_negative());
+  def.sensor_check.agree_after =
+      sc.number("agree_after_s", check_defaults.agree_after, Range::non_negative());
+  sc.finish();
   YamlReader ml = r.map("measured_list");
   const predictor::MeasuredListDef list_defaults;
   def.measured_list.enabled = ml.boolean("enabled", list_defaults.enabled);

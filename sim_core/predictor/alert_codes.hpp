@@ -2,7 +2,7 @@
 // Every alert identifier holdwatch raises, in one place. They are the BAM alert identifiers of
 // IEC 62923-1 (ALF/ALC/ACN on IEC 61162-450, the `code` of /stability/alerts, Signal K's
 // notification ids) and so part of the interface: a number never changes meaning.
-// The instance says which: the hold for 91xx per-hold alerts, hold*100 + sensor for 9201,
+// The instance says which: the hold for 91xx per-hold alerts, hold*100 + sensor for 92xx,
 // 0 for the ship.
 
 namespace holdwatch::predictor {
@@ -16,8 +16,9 @@ enum class AlertCode : int {
   kResidualStability = 9106,   ///< alarm: residual area between GZ and the heeling arm too small
   kIsCodeCriteria = 9107,      ///< warning: IS Code 2.2 criteria failing
   kBridgeInputRefused =
-      9120,            ///< caution: repeated refused commands or sensor inputs at the bridge
-  kSensorLost = 9201,  ///< caution: a pore-pressure sensor without valid readings
+      9120,               ///< caution: repeated refused commands or sensor inputs at the bridge
+  kSensorLost = 9201,     ///< caution: a pore-pressure sensor without valid readings
+  kSensorSuspect = 9202,  ///< caution: a sensor disagreeing with its hold's others, left out
 };
 
 constexpr int code(AlertCode c) {
@@ -37,6 +38,11 @@ constexpr bool is_liquefaction_warning(int alert_id) {
 /// 9104-9107: about the ship's stability.
 constexpr bool is_stability_alert(int alert_id) {
   return alert_id >= code(AlertCode::kHeelForecast) && alert_id <= code(AlertCode::kIsCodeCriteria);
+}
+
+/// 9201, 9202: about one pore-pressure sensor (the instance is hold * 100 + sensor).
+constexpr bool is_sensor_alert(int alert_id) {
+  return alert_id == code(AlertCode::kSensorLost) || alert_id == code(AlertCode::kSensorSuspect);
 }
 
 }  // namespace holdwatch::predictor

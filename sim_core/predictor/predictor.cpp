@@ -74,6 +74,7 @@ Predictor::Predictor(const PredictorDef& def)
     rt.cog0 = rt.model->observe().centre_of_gravity;
     rt.scale = h.hold_length / scene.thickness;
     for (std::size_t s = 0; s < h.sensors.size(); ++s) rt.guards.emplace_back(def_.pressure_guard);
+    rt.check = SensorCheck(def_.sensor_check, h.sensors.size());
     holds_.push_back(std::move(rt));
     HoldNowcast n;
     n.hold = h.hold;
@@ -132,6 +133,12 @@ void Predictor::add_alert_rules() {
                    " of hold " + k,
                "s", AlertPriority::kCaution, true, def_.pressure_guard.lost_after,
                0.5 * def_.pressure_guard.lost_after));
+      rule_sensor_suspect_.push_back(rule("sensor_suspect", code(AlertCode::kSensorSuspect),
+                                          h.hold * 100 + h.sensors[s].index,
+                                          "PORE PRESSURE SENSOR SUSPECT HOLD " + k,
+                                          "sensor " + std::to_string(h.sensors[s].index) +
+                                              " of hold " + k + " disagreeing with the others",
+                                          "", AlertPriority::kCaution, true, 1, 0.5));
     }
   }
   rule_heel_forecast_ =
@@ -365,9 +372,18 @@ GuardResult Predictor::on_pressure(int hold, int index, double stamp, double pre
       if (def_.holds[i].sensors[s].index != index) continue;
       const GuardResult r = holds_[i].guards[s].check(stamp, pressure, now);
       if (r.verdict == InputVerdict::kRejected || holds_[i].guards[s].stuck()) return r;
-      if (def_.assimilation.enabled) {
+      const SensorPlacement& placement = def_.holds[i].sensors[s];
+      // Only the suction range carries saturation information. A reading at or above
+      // atmospheric is a target of zero suction (its excess is pore pressure the model builds
+      // itself); the model's side is the mean suction of its unliquefied particles near the
+      // sensor, the ones the correction can move.
+      const double target = std::min(pressure - kAtmosphericPressure, 0.0);
+      const NearSensor near_sensor = model_near_sensor(i, placement);
+      SensorCheck& check = holds_[i].check;
+      if (target < 0 && near_sensor.suction < 0) check.add(s, stamp, target - near_sensor.suction);
+      if (def_.assimilation.enabled && !check.suspect(s)) {
         const double dt = std::max(0.0, std::min(stamp - last_pressure_time_, 10.0));
-        nudge(i, def_.holds[i].sensors[s], pressure - kAtmosphericPressure, dt > 0 ? dt : 0.5);
+        nudge(i, placement, target, near_sensor, dt > 0 ? dt : 0.5);
         last_pressure_time_ = std::max(last_pressure_time_, stamp);
       }
       return r;
@@ -376,18 +392,14 @@ GuardResult Predictor::on_pressure(int hold, int index, double stamp, double pre
   return {InputVerdict::kRejected, InputIssue::kUnknownFrame};
 }
 
-void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double measured, double dt) {
+void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double target,
+                      const NearSensor& near_sensor, double dt) {
   dem::CargoModel& m = *holds_[hold].model;
   auto* liq = const_cast<liquefaction::CargoLiquefaction*>(liquefaction::liquefaction_of(m));
   if (!liq) return;
   const liquefaction::SoilWaterParams& sw = liq->def().soil_water;
-  // Only the suction range carries saturation information. A reading at or above atmospheric
-  // is a target of zero suction (its excess is pore pressure the model builds itself); the
-  // model's side is the mean suction of its unliquefied particles near the sensor, the ones
-  // the correction can move. (Counting liquefied particles as zero suction instead was tried:
-  // on S1 with three sea seeds it lagged the truth and warned late in two of them.)
-  const double target = std::min(measured, 0.0);
-  const NearSensor near_sensor = model_near_sensor(hold, s);
+  // (Counting liquefied particles as zero suction instead of leaving them out was tried: on S1
+  // with three sea seeds it lagged the truth and warned late in two of them.)
   const double modelled = near_sensor.suction;
   if (target >= 0 && modelled >= 0) return;
   // Cargo-wide moisture is only read from suction against suction. When one side is saturated
@@ -407,8 +419,13 @@ void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double measure
   const double gain = 1.0 - std::exp(-dt / def_.assimilation.time_constant);
   const double ds = std::clamp(gain * (target - modelled) / slope, -def_.assimilation.max_step,
                                def_.assimilation.max_step);
-  const double sensors =
-      static_cast<double>(std::max<std::size_t>(1, def_.holds[hold].sensors.size()));
+  // The cargo-wide share is split among the sensors the assimilation trusts now: one left out
+  // as suspect does not leave its share of the moisture unwatched.
+  std::size_t trusted = 0;
+  for (std::size_t k = 0; k < def_.holds[hold].sensors.size(); ++k) {
+    trusted += holds_[hold].check.suspect(k) ? 0 : 1;
+  }
+  const double sensors = static_cast<double>(std::max<std::size_t>(1, trusted));
   for (std::size_t i = 0; i < p.size(); ++i) {
     // A liquefied particle has lost its grain structure; its pressure is the model's own excess
     // pore pressure, not suction, so it is left alone (and keeps its liquefied state).
@@ -485,6 +502,9 @@ void Predictor::assess(double t) {
       const PressureGuard& g = holds_[i].guards[s];
       const double silent = g.lost(t) ? def_.pressure_guard.lost_after + 1 : 0.0;
       alerts_.update(rule_sensor_lost_[r], t, silent, kInf, g.lost(t) ? "no valid reading" : "");
+      const SensorCheck& check = holds_[i].check;
+      alerts_.update(rule_sensor_suspect_[r], t, check.suspect(s) ? 1.0 : 0.0, kInf,
+                     check.reason(s, sensor_names(i)));
     }
   }
   alerts_.tick(t);
@@ -734,6 +754,14 @@ ForecastResult Predictor::forecast(int members, const MemberExecutor& executor) 
   return out;
 }
 
+std::vector<std::string> Predictor::sensor_names(std::size_t hold) const {
+  std::vector<std::string> names;
+  for (const SensorPlacement& s : def_.holds[hold].sensors) {
+    names.push_back("sensor " + std::to_string(s.index));
+  }
+  return names;
+}
+
 void Predictor::update_measured_list() {
   Assessment& a = assessment_;
   const RollModelEstimate roll = roll_id_.estimate();
@@ -755,6 +783,9 @@ PredictorHealth Predictor::health(double now) const {
       const int id = def_.holds[i].hold * 100 + def_.holds[i].sensors[s].index;
       if (holds_[i].guards[s].lost(now)) h.lost_sensors.push_back(id);
       if (holds_[i].guards[s].stuck()) h.stuck_sensors.push_back(id);
+      if (holds_[i].check.suspect(s)) h.suspect_sensors.push_back(id);
+      h.sensor_suspicions += holds_[i].check.flagged(s);
+      h.sensor_innovation.emplace_back(id, holds_[i].check.mean(s));
     }
   }
   const RollModelEstimate e = roll_id_.estimate();

@@ -41,6 +41,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim_core/dem/cargo_model.hpp"
@@ -51,6 +52,7 @@
 #include "sim_core/predictor/member_executor.hpp"
 #include "sim_core/predictor/motion_filter.hpp"
 #include "sim_core/predictor/roll_identification.hpp"
+#include "sim_core/predictor/sensor_check.hpp"
 #include "sim_core/stability/criteria.hpp"
 #include "sim_core/stability/gz_curve.hpp"
 
@@ -133,6 +135,7 @@ struct PredictorDef {
   PressureGuardDef pressure_guard;
   MotionFilterDef motion_filter;
   MeasuredListDef measured_list;
+  SensorCheckDef sensor_check;
   bool use_accelerometer = true;
   double gravity = 9.81;
 };
@@ -200,6 +203,10 @@ struct PredictorHealth {
   InputIssue last_imu_issue = InputIssue::kNone;
   std::vector<int> lost_sensors;  ///< hold * 100 + index of sensors lost now
   std::vector<int> stuck_sensors;
+  std::vector<int> suspect_sensors;  ///< disagreeing with their hold (sensor_check.hpp)
+  long sensor_suspicions = 0;        ///< times any sensor was found suspect
+  /// (hold * 100 + index, mean innovation [Pa]) of every sensor, reading minus model.
+  std::vector<std::pair<int, double>> sensor_innovation;
   ListEstimate measured_list;
   double list_innovation = 0;  ///< [rad], see Assessment
   bool roll_model_valid = false;
@@ -256,12 +263,14 @@ class Predictor {
           cog0(o.cog0),
           scale(o.scale),
           correction(o.correction),
-          guards(o.guards) {}
+          guards(o.guards),
+          check(o.check) {}
     std::unique_ptr<dem::CargoModel> model;
     Vec2 cog0;
     double scale = 1;  ///< hold length / section thickness
     double correction = 0;
     std::vector<PressureGuard> guards;
+    SensorCheck check;
   };
   struct ImuKnot {
     double t = 0, roll = 0, rate = 0, acceleration = 0;
@@ -283,9 +292,13 @@ class Predictor {
     int count = 0;
   };
   NearSensor model_near_sensor(std::size_t hold, const SensorPlacement& s) const;
-  void nudge(std::size_t hold, const SensorPlacement& s, double measured_gauge, double dt);
+  /// Moves the model's saturation near sensor s towards the reading's suction target (gauge
+  /// [Pa] <= 0), given the model's state near it.
+  void nudge(std::size_t hold, const SensorPlacement& s, double target, const NearSensor& near,
+             double dt);
   void add_alert_rules();
   void update_measured_list();
+  std::vector<std::string> sensor_names(std::size_t hold) const;
 
   PredictorDef def_;
   std::vector<HoldRuntime> holds_;
@@ -310,7 +323,7 @@ class Predictor {
   // Alert rule indices.
   std::vector<int> rule_onset_, rule_liquefied_, rule_forecast_;
   int rule_heel_ = -1, rule_residual_ = -1, rule_is_code_ = -1, rule_heel_forecast_ = -1;
-  std::vector<int> rule_sensor_lost_;
+  std::vector<int> rule_sensor_lost_, rule_sensor_suspect_;
 };
 
 }  // namespace holdwatch::predictor

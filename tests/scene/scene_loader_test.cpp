@@ -271,6 +271,23 @@ TEST(PredictorSchema, HeelAlarmEscalatesTheHeelForecastWarningSoItsProbabilityIs
   }
 }
 
+TEST(PredictorSchema, SensorCheckKeysAreReadAndANonPositiveLimitIsRefused) {
+  const std::string s1 = kSourceDir + "/launch_configs/scenes/s1_supramax_heel.yaml";
+  const Scene s =
+      load_scene(s1, {parse_override("predictor.sensor_check.suspect_innovation_pa=600"),
+                      parse_override("predictor.sensor_check.window_s=10")});
+  ASSERT_TRUE(s.predictor);
+  EXPECT_EQ(s.predictor->sensor_check.suspect_innovation, 600.0);
+  EXPECT_EQ(s.predictor->sensor_check.window, 10.0);
+  EXPECT_EQ(load_scene(s1).predictor->sensor_check.suspect_innovation, 400.0);
+  try {
+    load_scene(s1, {parse_override("predictor.sensor_check.suspect_innovation_pa=0")});
+    FAIL() << "expected an error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key_path(), "predictor.sensor_check.suspect_innovation_pa") << e.what();
+  }
+}
+
 TEST(PredictorSchema, MeasuredListKeysAreReadAndAFallbackBeyondTheLongestWindowIsRefused) {
   const std::string s1 = kSourceDir + "/launch_configs/scenes/s1_supramax_heel.yaml";
   const Scene s = load_scene(s1, {parse_override("predictor.measured_list.window_periods=3"),

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 
 #include "sim_core/common/constants.hpp"
@@ -86,8 +87,14 @@ struct TwinRun {
   /// remaining unliquefied particles (the driest) says less about the initial moisture.
   double correction_at_onset = 0;
   bool onset = false;
+  std::vector<int> suspect;  ///< sensors suspect at the end (hold * 100 + index)
 };
-TwinRun twin(double predictor_saturation, bool assimilate, double seconds, double tail) {
+// A transducer fault: what sensor `index` adds to its reading at time t [Pa].
+using SensorFault = std::function<double(int index, double t)>;
+
+TwinRun twin(double predictor_saturation, bool assimilate, double seconds, double tail,
+             const SensorFault& fault = nullptr,
+             const std::function<void(PredictorDef&)>& adjust = nullptr) {
   dem::CargoSceneDef truth_scene = testing::v4_scene();
   truth_scene.fill.seed = 99;  // a different fill from the predictor's: the truth is not the model
   dem::CargoModel truth(truth_scene);
@@ -96,6 +103,7 @@ TwinRun twin(double predictor_saturation, bool assimilate, double seconds, doubl
   def.assimilation.enabled = assimilate;
   def.assimilation.time_constant = 5;
   def.forecast.enabled = false;
+  if (adjust) adjust(def);
   Predictor p(def);
   TwinRun r;
   long samples = 0;
@@ -109,7 +117,8 @@ TwinRun twin(double predictor_saturation, bool assimilate, double seconds, doubl
     p.advance();
     if (step % (per_imu * 25) == 0) {
       for (const SensorPlacement& s : def.holds[0].sensors) {
-        p.on_pressure(1, s.index, t, kAtm + truth_pressure(truth, s), t);
+        const double error = fault ? fault(s.index, t) : 0.0;
+        p.on_pressure(1, s.index, t, kAtm + truth_pressure(truth, s) + error, t);
       }
     }
     const double lt = liquefaction::liquefaction_of(truth)->summary().liquefied_fraction;
@@ -128,6 +137,8 @@ TwinRun twin(double predictor_saturation, bool assimilate, double seconds, doubl
   r.final_truth = liquefaction::liquefaction_of(truth)->summary().liquefied_fraction;
   r.final_predicted = p.nowcast()[0].liquefied_fraction;
   r.correction = p.nowcast()[0].saturation_correction;
+  const PredictorHealth health = p.health(p.time());
+  r.suspect = health.suspect_sensors;
   return r;
 }
 
@@ -380,6 +391,39 @@ TEST(Predictor, AMeasuredListWithinTheLimitRaisesNothingAndShowsAsTheInnovation)
   }
   EXPECT_FALSE(q.health(t).measured_list.valid);
   EXPECT_FALSE(active_alert(q, AlertCode::kHeelFromCargoShift).has_value());
+}
+
+TEST(Predictor, ADriftingOrOffsetTransducerIsLeftOutAndTheNowcastStaysNearItsFaultFreeError) {
+  // The V4 container's time scales: the twin nudges with a 5 s time constant, so the check
+  // averages over 3 s; its fault-free sensors differ by more than S1's (up to about 1.5 kPa as the
+  // bed liquefies near one before the other, against 183 Pa), so the limit is 2.5 kPa.
+  const auto v4_check = [](PredictorDef& d) {
+    d.sensor_check.window = 3;
+    d.sensor_check.suspect_innovation = 2500;
+    d.sensor_check.suspect_after = 3;
+    d.sensor_check.agree_after = 10;
+  };
+  const auto drift = [](int index, double t) { return index == 0 && t > 6 ? 1000 * (t - 6) : 0.0; };
+  const TwinRun clean = twin(0.5, true, 36, 4, nullptr, v4_check);
+  const TwinRun checked = twin(0.5, true, 36, 4, drift, v4_check);
+  const TwinRun unchecked = twin(0.5, true, 36, 4, drift, [&](PredictorDef& d) {
+    v4_check(d);
+    d.sensor_check.enabled = false;
+  });
+  std::printf("mean |error| fault-free %.3f, drift checked %.3f, drift unchecked %.3f\n",
+              clean.mean_error, checked.mean_error, unchecked.mean_error);
+  EXPECT_TRUE(clean.suspect.empty());
+  EXPECT_EQ(checked.suspect, std::vector<int>{100});
+  EXPECT_LT(checked.mean_error, clean.mean_error + 0.05);
+  EXPECT_LT(checked.mean_error, unchecked.mean_error);
+  // An offset: the model near the sensor follows it within the nudging's time constant, but the
+  // other sensor then reads the other way.
+  const TwinRun offset = twin(
+      0.5, true, 36, 4, [](int index, double t) { return index == 0 && t > 6 ? 8000 : 0.0; },
+      v4_check);
+  std::printf("offset: mean |error| %.3f\n", offset.mean_error);
+  EXPECT_EQ(offset.suspect, std::vector<int>{100});
+  EXPECT_LT(offset.mean_error, clean.mean_error + 0.05);
 }
 
 }  // namespace

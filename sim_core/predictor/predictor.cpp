@@ -284,6 +284,10 @@ void Predictor::update_nowcast() {
     for (std::size_t s = 0; s < def_.holds[i].sensors.size(); ++s) {
       n.sensor_pressure[s] = model_sensor_pressure(i, def_.holds[i].sensors[s]);
     }
+    n.members = 1;
+    n.liquefied_fraction_range = {n.liquefied_fraction, n.liquefied_fraction, n.liquefied_fraction};
+    n.cargo_moment_range = {n.cargo_moment, n.cargo_moment, n.cargo_moment};
+    n.saturation_spread = 0;
   }
   double moment = 0, dy = 0, dz = 0, mass = 0;
   for (const HoldNowcast& n : nowcast_) {

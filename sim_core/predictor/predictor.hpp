@@ -140,7 +140,12 @@ struct PredictorDef {
   double gravity = 9.81;
 };
 
-/// Nowcast of one hold.
+struct Percentiles {
+  double p10 = 0, p50 = 0, p90 = 0;
+};
+
+/// Nowcast of one hold. The scalar fields are the ensemble mean (the single model's value when
+/// the ensemble has one member); the percentiles and the spread say how far the members part.
 struct HoldNowcast {
   int hold = 0;
   double time = 0;
@@ -150,8 +155,12 @@ struct HoldNowcast {
   double cargo_moment = 0;                  ///< wall moment about the roll axis, ship scale [N m]
   double cargo_mass = 0;                    ///< ship scale [kg]
   std::vector<double> sensor_pressure;      ///< model pore pressure at each sensor, gauge [Pa]
-  double saturation_correction = 0;         ///< accumulated cargo-wide nudging [-]
+  double saturation_correction = 0;         ///< accumulated cargo-wide correction [-]
   bool healthy = true;
+  int members = 1;                       ///< ensemble members of this hold's nowcast
+  Percentiles liquefied_fraction_range;  ///< over the members [-]
+  Percentiles cargo_moment_range;        ///< over the members, ship scale [N m]
+  double saturation_spread = 0;          ///< standard deviation of the members' mean saturation [-]
 };
 
 struct Assessment {
@@ -168,10 +177,6 @@ struct Assessment {
   /// model does not explain, i.e. the unmonitored holds' shift (taken as settled), wind,
   /// ballast, or the model's own error.
   double list_innovation = 0;
-};
-
-struct Percentiles {
-  double p10 = 0, p50 = 0, p90 = 0;
 };
 
 struct ThresholdCrossing {

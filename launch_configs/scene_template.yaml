@@ -203,6 +203,16 @@ waves:
 #                             # particles within radius_m [m] are averaged (default 1.5)
 #   assimilation: {enabled: true, time_constant_s: 30, max_saturation_step: 0.02}
 #                             # nudging relaxation time [s]; largest saturation change per reading
+#   ensemble:                 # the nowcast as an ensemble (sim_core/predictor/ensemble_analysis.hpp)
+#     members: 1                    # 1: one model, nudged (assimilation above); more: each member
+#                                   # draws the moisture, hardening scale and fill, and a stochastic
+#                                   # EnKF updates them all; forecast members start from them
+#     moisture_sd: 0.01             # std of a member's cargo-wide moisture offset (wet basis) [-]
+#     hardening_log_sd: 0.69        # std of ln(hardening scale) of a member [-]
+#     analysis_interval_s: 10       # time between analyses [s]
+#     observation_error_pa: 300     # std of reading minus model at a sensor [Pa]
+#     prior_spread_relaxation: 0.5  # RTPS alpha: share of the prior spread kept [-]
+#     seed: 1                       # the members' draws
 #   forecast: {enabled: true, horizon_s: 120, period_s: 30, members: 8, threads: 2, seed: 1,
 #              output_step_s: 2.0}   # horizon, time between forecasts, sampling [s]; ensemble size
 #   roll_identification: {order: 4, step_s: 1.0, memory_s: 300, min_history_s: 30}

@@ -109,6 +109,23 @@ void read_predictor(YamlReader& root, Scene& scene) {
   def.assimilation.max_step = ar.number("max_saturation_step", 0.02, Range::open_closed(0.0, 0.5));
   ar.finish();
 
+  YamlReader er = r.map("ensemble");
+  const predictor::EnsembleDef ensemble_defaults;
+  def.ensemble.members = static_cast<int>(er.integer("members", ensemble_defaults.members, 1, 256));
+  def.ensemble.moisture_sd =
+      er.number("moisture_sd", ensemble_defaults.moisture_sd, Range::closed(0.0, 0.2));
+  def.ensemble.hardening_log_sd =
+      er.number("hardening_log_sd", ensemble_defaults.hardening_log_sd, Range::closed(0.0, 3.0));
+  def.ensemble.analysis_interval =
+      er.number("analysis_interval_s", ensemble_defaults.analysis_interval, Range::positive());
+  def.ensemble.observation_error =
+      er.number("observation_error_pa", ensemble_defaults.observation_error, Range::positive());
+  def.ensemble.prior_spread_relaxation =
+      er.number("prior_spread_relaxation", ensemble_defaults.prior_spread_relaxation,
+                Range::closed(0.0, 1.0));
+  def.ensemble.seed = static_cast<std::uint64_t>(er.integer("seed", 1, 0, 2147483647L));
+  er.finish();
+
   YamlReader fr = r.map("forecast");
   def.forecast.enabled = fr.boolean("enabled", true);
   def.forecast.horizon = fr.number("horizon_s", 120.0, Range::positive());

@@ -10,6 +10,7 @@
 #include "sim_core/common/format.hpp"
 #include "sim_core/liquefaction/soil_water.hpp"
 #include "sim_core/predictor/alert_codes.hpp"
+#include "sim_core/predictor/ensemble_analysis.hpp"
 #include "sim_core/stability/heeling_arm.hpp"
 
 namespace holdwatch::predictor {
@@ -31,6 +32,23 @@ Percentiles percentiles(std::vector<double> v) {
   p.p50 = at(0.5);
   p.p90 = at(0.9);
   return p;
+}
+
+double mean_of(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
+
+// n standard normal draws shifted to mean zero (n > 1): a small ensemble's draws centred on the
+// declared value, so that its mean starts where the declaration says.
+std::vector<double> centred_normals(Random& random, int n, double sd) {
+  std::vector<double> v(static_cast<std::size_t>(n), 0.0);
+  if (n < 2 || !(sd > 0)) return v;
+  for (double& x : v) x = sd * random.normal();
+  const double mean = mean_of(v);
+  for (double& x : v) x -= mean;
+  return v;
 }
 
 // Cubic Hermite through (t0, x0, v0) and (t1, x1, v1): value, rate, acceleration at t.
@@ -64,17 +82,53 @@ Predictor::Predictor(const PredictorDef& def)
       measured_list_(def.measured_list) {
   if (def_.holds.empty())
     throw std::invalid_argument("the predictor needs at least one monitored hold");
+  const int member_count = std::max(1, def_.ensemble.members);
   for (const MonitoredHoldDef& h : def_.holds) {
     HoldRuntime rt;
-    dem::CargoSceneDef scene = h.model;
-    scene.motion = {};
-    rt.model = std::make_unique<dem::CargoModel>(scene);
-    rt.model->use_external_kinematics(true);
-    if (h.with_liquefaction) liquefaction::attach_liquefaction(*rt.model, h.liquefaction);
-    rt.cog0 = rt.model->observe().centre_of_gravity;
-    rt.scale = h.hold_length / scene.thickness;
+    // Each member's draw of what is uncertain: the cargo-wide moisture, the coarse bed's
+    // hardening scale and its fill (one member: the declared values and the scene's fill).
+    Random draws(def_.ensemble.seed * 1000003ULL + static_cast<std::uint64_t>(h.hold));
+    const std::vector<double> moisture =
+        centred_normals(draws, member_count, def_.ensemble.moisture_sd);
+    const std::vector<double> log_hardening =
+        centred_normals(draws, member_count, def_.ensemble.hardening_log_sd);
+    for (int m = 0; m < member_count; ++m) {
+      const std::size_t mi = static_cast<std::size_t>(m);
+      dem::CargoSceneDef scene = h.model;
+      scene.motion = {};
+      liquefaction::CargoLiquefactionDef liquefaction = h.liquefaction;
+      if (member_count > 1) {
+        scene.fill.seed = h.model.fill.seed + static_cast<std::uint64_t>(m);
+        // S = w G_s / e0 with w = MC / (1 - MC): a member can be no wetter than saturated (the
+        // water beyond that drains).
+        const double e0 = liquefaction::void_ratio_from_porosity(liquefaction.initial_porosity);
+        const double w_saturated = liquefaction.ubcsand.s_sat * e0 / liquefaction.specific_gravity;
+        const double highest = h.with_liquefaction ? w_saturated / (1 + w_saturated) : 0.95;
+        for (dem::LayerDef& layer : scene.layers) {
+          layer.moisture_content =
+              std::clamp(layer.moisture_content + moisture[mi], 0.01, highest * (1 - 1e-9));
+        }
+        if (liquefaction.initial_saturation) {
+          // A declared S0 moves as the moisture that gives it.
+          const double w0 = *liquefaction.initial_saturation * e0 / liquefaction.specific_gravity;
+          const double mc = std::clamp(w0 / (1 + w0) + moisture[mi], 0.01, highest * (1 - 1e-9));
+          liquefaction.initial_saturation =
+              liquefaction::saturation_from_moisture(mc, liquefaction.specific_gravity, e0);
+        }
+        liquefaction.ubcsand.k_g_p *= std::exp(log_hardening[mi]);
+      }
+      Member member;
+      member.model = std::make_unique<dem::CargoModel>(scene);
+      member.model->use_external_kinematics(true);
+      if (h.with_liquefaction) liquefaction::attach_liquefaction(*member.model, liquefaction);
+      member.cog0 = member.model->observe().centre_of_gravity;
+      rt.members.push_back(std::move(member));
+    }
+    rt.scale = h.hold_length / h.model.thickness;
     for (std::size_t s = 0; s < h.sensors.size(); ++s) rt.guards.emplace_back(def_.pressure_guard);
     rt.check = SensorCheck(def_.sensor_check, h.sensors.size());
+    rt.target_sum.assign(h.sensors.size(), 0.0);
+    rt.target_count.assign(h.sensors.size(), 0);
     holds_.push_back(std::move(rt));
     HoldNowcast n;
     n.hold = h.hold;
@@ -250,14 +304,16 @@ dem::HoldKinematics Predictor::kinematics_at(double t) const {
 void Predictor::advance() {
   if (knots_ == 0 || last_.t <= time_) return;
   for (HoldRuntime& h : holds_) {
-    dem::CargoModel& m = *h.model;
-    // The model keeps its own clock; map it onto the IMU time line.
-    const double offset = time_ - m.time();
-    const long steps = std::lround((last_.t - time_) / m.dt());
-    m.reset_wall_load();
-    for (long s = 0; s < steps; ++s) {
-      m.set_kinematics(kinematics_at(m.time() + offset + m.dt()));
-      m.step();
+    for (Member& member : h.members) {
+      dem::CargoModel& m = *member.model;
+      // The model keeps its own clock; map it onto the IMU time line.
+      const double offset = time_ - m.time();
+      const long steps = std::lround((last_.t - time_) / m.dt());
+      m.reset_wall_load();
+      for (long s = 0; s < steps; ++s) {
+        m.set_kinematics(kinematics_at(m.time() + offset + m.dt()));
+        m.step();
+      }
     }
   }
   time_ = last_.t;
@@ -266,28 +322,47 @@ void Predictor::advance() {
 
 void Predictor::update_nowcast() {
   for (std::size_t i = 0; i < holds_.size(); ++i) {
-    HoldRuntime& h = holds_[i];
+    const HoldRuntime& h = holds_[i];
     HoldNowcast& n = nowcast_[i];
-    const dem::CargoObservables o = h.model->observe();
+    const std::size_t count = h.members.size();
+    std::vector<double> liquefied(count, 0.0), saturation(count, 0.0), moment(count, 0.0);
+    double dy = 0, dz = 0, mass = 0, correction = 0;
+    n.healthy = true;
+    std::fill(n.sensor_pressure.begin(), n.sensor_pressure.end(), 0.0);
+    for (std::size_t k = 0; k < count; ++k) {
+      const Member& member = h.members[k];
+      const dem::CargoObservables o = member.model->observe();
+      dy += o.centre_of_gravity.y - member.cog0.y;
+      dz += o.centre_of_gravity.z - member.cog0.z;
+      moment[k] = o.wall_moment * h.scale;
+      mass += member.model->total_mass() * h.scale;
+      correction += member.correction;
+      n.healthy = n.healthy && o.finite && o.particles_outside == 0;
+      if (const auto* liq = liquefaction::liquefaction_of(*member.model)) {
+        const liquefaction::LiquefactionSummary s = liq->summary();
+        liquefied[k] = s.liquefied_fraction;
+        saturation[k] = s.mean_saturation;
+      }
+      for (std::size_t s = 0; s < def_.holds[i].sensors.size(); ++s) {
+        n.sensor_pressure[s] += model_sensor_pressure(*member.model, def_.holds[i].sensors[s]);
+      }
+    }
+    const double c = static_cast<double>(count);
+    for (double& pressure : n.sensor_pressure) pressure /= c;
     n.time = time_;
-    n.cog_shift_y = o.centre_of_gravity.y - h.cog0.y;
-    n.cog_shift_z = o.centre_of_gravity.z - h.cog0.z;
-    n.cargo_moment = o.wall_moment * h.scale;
-    n.cargo_mass = h.model->total_mass() * h.scale;
-    n.healthy = o.finite && o.particles_outside == 0;
-    n.saturation_correction = h.correction;
-    if (const auto* liq = liquefaction::liquefaction_of(*h.model)) {
-      const liquefaction::LiquefactionSummary s = liq->summary();
-      n.liquefied_fraction = s.liquefied_fraction;
-      n.mean_saturation = s.mean_saturation;
-    }
-    for (std::size_t s = 0; s < def_.holds[i].sensors.size(); ++s) {
-      n.sensor_pressure[s] = model_sensor_pressure(i, def_.holds[i].sensors[s]);
-    }
-    n.members = 1;
-    n.liquefied_fraction_range = {n.liquefied_fraction, n.liquefied_fraction, n.liquefied_fraction};
-    n.cargo_moment_range = {n.cargo_moment, n.cargo_moment, n.cargo_moment};
-    n.saturation_spread = 0;
+    n.members = static_cast<int>(count);
+    n.cog_shift_y = dy / c;
+    n.cog_shift_z = dz / c;
+    n.cargo_moment = mean_of(moment);
+    n.cargo_mass = mass / c;
+    n.saturation_correction = correction / c;
+    n.liquefied_fraction = mean_of(liquefied);
+    n.mean_saturation = mean_of(saturation);
+    n.liquefied_fraction_range = percentiles(liquefied);
+    n.cargo_moment_range = percentiles(moment);
+    double square_sum = 0;
+    for (double x : saturation) square_sum += (x - n.mean_saturation) * (x - n.mean_saturation);
+    n.saturation_spread = count > 1 ? std::sqrt(square_sum / (c - 1)) : 0.0;
   }
   double moment = 0, dy = 0, dz = 0, mass = 0;
   for (const HoldNowcast& n : nowcast_) {
@@ -317,8 +392,7 @@ Assessment Predictor::assess_moment(double total_moment, double dy, double dz, d
   return a;
 }
 
-double Predictor::model_sensor_pressure(std::size_t hold, const SensorPlacement& s) const {
-  const dem::CargoModel& m = *holds_[hold].model;
+double Predictor::model_sensor_pressure(const dem::CargoModel& m, const SensorPlacement& s) const {
   const auto* liq = liquefaction::liquefaction_of(m);
   if (!liq) return 0.0;
   const dem::ParticleArrays& p = m.particles();
@@ -340,10 +414,9 @@ double Predictor::model_sensor_pressure(std::size_t hold, const SensorPlacement&
   return n > 0 ? sum / n : nearest;
 }
 
-Predictor::NearSensor Predictor::model_near_sensor(std::size_t hold,
+Predictor::NearSensor Predictor::model_near_sensor(const dem::CargoModel& m,
                                                    const SensorPlacement& s) const {
   NearSensor out;
-  const dem::CargoModel& m = *holds_[hold].model;
   const auto* liq = liquefaction::liquefaction_of(m);
   if (!liq) return out;
   const liquefaction::SoilWaterParams& sw = liq->def().soil_water;
@@ -382,13 +455,30 @@ GuardResult Predictor::on_pressure(int hold, int index, double stamp, double pre
       // itself); the model's side is the mean suction of its unliquefied particles near the
       // sensor, the ones the correction can move.
       const double target = std::min(pressure - kAtmosphericPressure, 0.0);
-      const NearSensor near_sensor = model_near_sensor(i, placement);
-      SensorCheck& check = holds_[i].check;
-      if (target < 0 && near_sensor.suction < 0) check.add(s, stamp, target - near_sensor.suction);
-      if (def_.assimilation.enabled && !check.suspect(s)) {
+      HoldRuntime& h = holds_[i];
+      // The innovation the sensor check watches is against the members' mean.
+      NearSensor near_sensor;
+      double near_suction = 0;
+      for (const Member& member : h.members) {
+        near_sensor = model_near_sensor(*member.model, placement);
+        near_suction += near_sensor.suction;
+      }
+      near_suction /= static_cast<double>(h.members.size());
+      SensorCheck& check = h.check;
+      if (target < 0 && near_suction < 0) check.add(s, stamp, target - near_suction);
+      if (!def_.assimilation.enabled || check.suspect(s)) return r;
+      if (h.members.size() == 1) {
         const double dt = std::max(0.0, std::min(stamp - last_pressure_time_, 10.0));
         nudge(i, placement, target, near_sensor, dt > 0 ? dt : 0.5);
         last_pressure_time_ = std::max(last_pressure_time_, stamp);
+        return r;
+      }
+      h.target_sum[s] += target;
+      ++h.target_count[s];
+      if (h.last_analysis < -1e299) h.last_analysis = stamp;
+      if (stamp - h.last_analysis >= def_.ensemble.analysis_interval) {
+        analyse(i);
+        h.last_analysis = stamp;
       }
       return r;
     }
@@ -398,7 +488,8 @@ GuardResult Predictor::on_pressure(int hold, int index, double stamp, double pre
 
 void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double target,
                       const NearSensor& near_sensor, double dt) {
-  dem::CargoModel& m = *holds_[hold].model;
+  Member& member = holds_[hold].members[0];
+  dem::CargoModel& m = *member.model;
   auto* liq = const_cast<liquefaction::CargoLiquefaction*>(liquefaction::liquefaction_of(m));
   if (!liq) return;
   const liquefaction::SoilWaterParams& sw = liq->def().soil_water;
@@ -440,7 +531,88 @@ void Predictor::nudge(std::size_t hold, const SensorPlacement& s, double target,
     const double si = std::clamp(liq->saturation()[i] + share * ds, sw.s_res + 1e-6, sw.s_sat);
     liq->set_particle_state(i, si, liq->void_ratio()[i]);
   }
-  if (cargo_wide) holds_[hold].correction += ds / sensors;
+  if (cargo_wide) member.correction += ds / sensors;
+}
+
+void Predictor::analyse(std::size_t hold) {
+  HoldRuntime& h = holds_[hold];
+  const std::vector<SensorPlacement>& sensors = def_.holds[hold].sensors;
+  std::vector<std::size_t> observed;
+  for (std::size_t s = 0; s < sensors.size(); ++s) {
+    if (h.target_count[s] > 0) observed.push_back(s);
+  }
+  const auto clear = [&] {
+    std::fill(h.target_sum.begin(), h.target_sum.end(), 0.0);
+    std::fill(h.target_count.begin(), h.target_count.end(), 0);
+  };
+  if (observed.empty() || !liquefaction::liquefaction_of(*h.members[0].model)) return clear();
+  // State: row 0 the mean saturation of the cargo's unliquefied particles, row 1 + a that of the
+  // unliquefied particles near observed sensor a; observation a: the mean suction there.
+  const Eigen::Index members = static_cast<Eigen::Index>(h.members.size());
+  const Eigen::Index p = static_cast<Eigen::Index>(observed.size());
+  EnsembleAnalysisInput in;
+  in.predicted.resize(p, members);
+  in.observed.resize(p);
+  in.error_sd = Eigen::VectorXd::Constant(p, def_.ensemble.observation_error);
+  in.mask = Eigen::MatrixXd::Zero(1 + p, p);
+  in.prior_spread_relaxation = def_.ensemble.prior_spread_relaxation;
+  Eigen::MatrixXd state(1 + p, members);
+  for (Eigen::Index k = 0; k < members; ++k) {
+    const dem::CargoModel& m = *h.members[static_cast<std::size_t>(k)].model;
+    const liquefaction::CargoLiquefaction& liq = *liquefaction::liquefaction_of(m);
+    double sum = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < m.particles().size(); ++i) {
+      if (liq.liquefied()[i]) continue;
+      sum += liq.saturation()[i];
+      ++count;
+    }
+    state(0, k) = count > 0 ? sum / count : liq.summary().mean_saturation;
+    for (Eigen::Index a = 0; a < p; ++a) {
+      const NearSensor near = model_near_sensor(m, sensors[observed[static_cast<std::size_t>(a)]]);
+      in.predicted(a, k) = near.suction;
+      state(1 + a, k) = near.count > 0 ? near.saturation : state(0, k);
+    }
+  }
+  for (Eigen::Index a = 0; a < p; ++a) {
+    const std::size_t s = observed[static_cast<std::size_t>(a)];
+    in.observed(a) = h.target_sum[s] / h.target_count[s];
+    in.mask(1 + a, a) = 1;
+    // As in the nudging: only suction against suction tells the cargo-wide moisture; a
+    // saturated reading, or members saturated there, correct only the sensor's surroundings.
+    if (in.observed(a) < 0 && in.predicted.row(a).mean() < 0) in.mask(0, a) = 1;
+  }
+  clear();
+  const Eigen::MatrixXd prior = state;
+  Random random(def_.ensemble.seed * 6364136223846793005ULL +
+                1442695040888963407ULL * static_cast<std::uint64_t>(hold + 1) +
+                static_cast<std::uint64_t>(h.analyses++));
+  if (!ensemble_analysis(state, in, random)) return;
+  // Each member's increments onto its particles: near an observed sensor the local row's, the
+  // cargo-wide row's elsewhere (liquefied particles keep their state, as in the nudging).
+  for (Eigen::Index k = 0; k < members; ++k) {
+    Member& member = h.members[static_cast<std::size_t>(k)];
+    dem::CargoModel& m = *member.model;
+    auto* liq = const_cast<liquefaction::CargoLiquefaction*>(liquefaction::liquefaction_of(m));
+    const liquefaction::SoilWaterParams& sw = liq->def().soil_water;
+    const dem::ParticleArrays& particles = m.particles();
+    const double wide = state(0, k) - prior(0, k);
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      if (liq->liquefied()[i]) continue;
+      double increment = wide, nearest = kInf;
+      for (Eigen::Index a = 0; a < p; ++a) {
+        const SensorPlacement& s = sensors[observed[static_cast<std::size_t>(a)]];
+        const double d = std::hypot(particles.y[i] - s.y, particles.z[i] - s.z);
+        if (d <= s.radius && d < nearest) {
+          nearest = d;
+          increment = state(1 + a, k) - prior(1 + a, k);
+        }
+      }
+      const double si = std::clamp(liq->saturation()[i] + increment, sw.s_res + 1e-6, sw.s_sat);
+      liq->set_particle_state(i, si, liq->void_ratio()[i]);
+    }
+    member.correction += wide;
+  }
 }
 
 void Predictor::assess(double t) {
@@ -553,9 +725,16 @@ ForecastResult Predictor::forecast(int members, const MemberExecutor& executor) 
     ms.moment.assign(static_cast<std::size_t>(samples), 0.0);
     ms.heel = ms.moment;
     ms.residual = ms.moment;
+    // Forecast member m starts from analysis member m (cycling when there are fewer), so a
+    // probability carries the cargo state's uncertainty beside the sea's.
     std::vector<dem::CargoModel> models;
+    std::vector<Vec2> cog0;
     models.reserve(nh);
-    for (const HoldRuntime& h : holds_) models.push_back(*h.model);
+    for (const HoldRuntime& h : holds_) {
+      const Member& source = h.members[static_cast<std::size_t>(m) % h.members.size()];
+      models.push_back(*source.model);
+      cog0.push_back(source.cog0);
+    }
     RollFuture future(roll_id_, def_.ship.roll_inertia,
                       fd.seed * 1000003ULL + static_cast<std::uint64_t>(m));
     const double h = future.step();
@@ -590,8 +769,8 @@ ForecastResult Predictor::forecast(int members, const MemberExecutor& executor) 
       for (std::size_t i = 0; i < nh; ++i) {
         const Vec2 c = models[i].observe().centre_of_gravity;
         const double cm = models[i].total_mass() * holds_[i].scale;
-        dy += cm * (c.y - holds_[i].cog0.y);
-        dz += cm * (c.z - holds_[i].cog0.z);
+        dy += cm * (c.y - cog0[i].y);
+        dz += cm * (c.z - cog0[i].z);
         mass += cm;
       }
     };

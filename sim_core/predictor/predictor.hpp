@@ -22,9 +22,20 @@
 //   zero suction, the model side leaves excess pore pressure out, and when either side is
 //   saturated the correction stays local (a liquefied particle's excess near a sensor once
 //   drained a whole hold's saturation and stalled its liquefaction).
-//   Nudging was chosen over an ensemble Kalman filter because one DEM per hold is what the
-//   real-time budget affords; the test starts with the moisture wrong by 3 points and checks
-//   that the liquefied fraction converges.
+//   The test starts with the moisture wrong by 3 points and checks that the liquefied fraction
+//   converges.
+// * Ensemble nowcast (ensemble.members > 1): each hold is M reduced models, each drawing a
+//   cargo-wide moisture offset (no member wetter than saturated), a hardening scale and its own
+//   fill; the draws are centred so the ensemble's mean starts at the declaration. Every analysis
+//   interval a stochastic EnKF (ensemble_analysis.hpp) takes each trusted sensor's mean suction
+//   target over the interval against each member's suction there, and updates two kinds of
+//   state: the mean saturation of the unliquefied particles near each sensor (from that sensor
+//   only) and of the whole cargo (from the suction-against-suction readings only, the rule of the
+//   nudging). A member's increments go onto its particles: the local one near a sensor, the
+//   cargo-wide one elsewhere. The nowcast published is the members' mean, with percentiles and
+//   the saturation spread; a forecast member m starts from analysis member m, so the forecast's
+//   probabilities carry the cargo state's uncertainty as well as the sea's. The measured list is
+//   not (yet) an observation of the ensemble: it raises the heel alarm on its own.
 // * Forecast: copies of the nowcast models run ahead over the horizon, each driven by a seeded
 //   roll future of the identified roll model and coupled two-way through the heeling moment of
 //   the cargo's shift since the start (not the wall moment: the measured roll already holds the
@@ -87,6 +98,25 @@ struct AssimilationDef {
   double max_step = 0.02;     ///< largest saturation change per reading [-]
 };
 
+/// Ensemble nowcast (ensemble_analysis.hpp). One member: the single model, nudged
+/// (AssimilationDef); more: every member draws what is uncertain and a stochastic EnKF updates
+/// them all from the readings every analysis interval.
+struct EnsembleDef {
+  int members = 1;
+  /// Standard deviation of each member's cargo-wide moisture content offset (wet basis) [-]:
+  /// the declared moisture's uncertainty (sampling and oven-drying of a shipper's test).
+  double moisture_sd = 0.01;
+  /// Standard deviation of ln(hardening scale) of each member [-]: how far the coarse bed's
+  /// compaction rate may be from the full bed's.
+  double hardening_log_sd = 0.69;
+  double analysis_interval = 10;  ///< time between analyses [s]
+  /// Standard deviation of a reading's suction minus a member's at the sensor [Pa]: the
+  /// transducer's noise and, mostly, what a coarse bed cannot represent around one point.
+  double observation_error = 300;
+  double prior_spread_relaxation = 0.5;  ///< RTPS alpha [-]
+  std::uint64_t seed = 1;
+};
+
 struct ForecastDef {
   bool enabled = true;
   double horizon = 120;  ///< [s]
@@ -129,6 +159,7 @@ struct PredictorDef {
   ShipStabilityDef ship;
   RollIdentificationDef roll_identification;
   AssimilationDef assimilation;
+  EnsembleDef ensemble;
   ForecastDef forecast;
   AlertThresholds alerts;
   ImuGuardDef imu_guard;
@@ -256,26 +287,32 @@ class Predictor {
   PredictorHealth health(double now) const;
   const PredictorDef& def() const { return def_; }
   const RollIdentifier& roll_identifier() const { return roll_id_; }
-  const dem::CargoModel& hold_model(std::size_t i) const { return *holds_[i].model; }
+  /// The first ensemble member of hold i (the only one with a single-member ensemble).
+  const dem::CargoModel& hold_model(std::size_t i) const { return *holds_[i].members[0].model; }
 
  private:
-  struct HoldRuntime {
-    HoldRuntime() = default;
-    HoldRuntime(HoldRuntime&&) = default;
-    HoldRuntime& operator=(HoldRuntime&&) = default;
-    HoldRuntime(const HoldRuntime& o)
+  struct Member {
+    Member() = default;
+    Member(Member&&) = default;
+    Member& operator=(Member&&) = default;
+    Member(const Member& o)
         : model(o.model ? std::make_unique<dem::CargoModel>(*o.model) : nullptr),
           cog0(o.cog0),
-          scale(o.scale),
-          correction(o.correction),
-          guards(o.guards),
-          check(o.check) {}
+          correction(o.correction) {}
     std::unique_ptr<dem::CargoModel> model;
     Vec2 cog0;
+    double correction = 0;  ///< accumulated cargo-wide saturation change [-]
+  };
+  struct HoldRuntime {
+    std::vector<Member> members;
     double scale = 1;  ///< hold length / section thickness
-    double correction = 0;
     std::vector<PressureGuard> guards;
     SensorCheck check;
+    // The trusted readings' suction targets since the last analysis, per sensor.
+    std::vector<double> target_sum;
+    std::vector<int> target_count;
+    double last_analysis = -1e300;
+    long analyses = 0;
   };
   struct ImuKnot {
     double t = 0, roll = 0, rate = 0, acceleration = 0;
@@ -287,7 +324,7 @@ class Predictor {
   void update_nowcast();
   Assessment assess_moment(double total_moment, double weighted_dy, double weighted_dz,
                            double mass) const;
-  double model_sensor_pressure(std::size_t hold, const SensorPlacement& s) const;
+  double model_sensor_pressure(const dem::CargoModel& m, const SensorPlacement& s) const;
   /// The unliquefied particles near a sensor, in one walk over the disks: their mean matrix
   /// suction (the nearest one's when none is in range), gauge [Pa] <= 0, and their mean
   /// saturation (count 0: none in range).
@@ -296,11 +333,13 @@ class Predictor {
     double saturation = 0;
     int count = 0;
   };
-  NearSensor model_near_sensor(std::size_t hold, const SensorPlacement& s) const;
-  /// Moves the model's saturation near sensor s towards the reading's suction target (gauge
-  /// [Pa] <= 0), given the model's state near it.
+  NearSensor model_near_sensor(const dem::CargoModel& m, const SensorPlacement& s) const;
+  /// Moves a single model's saturation near sensor s towards the reading's suction target
+  /// (gauge [Pa] <= 0), given the model's state near it.
   void nudge(std::size_t hold, const SensorPlacement& s, double target, const NearSensor& near,
              double dt);
+  /// The ensemble's analysis of hold `hold` from the readings gathered since the last one.
+  void analyse(std::size_t hold);
   void add_alert_rules();
   void update_measured_list();
   std::vector<std::string> sensor_names(std::size_t hold) const;

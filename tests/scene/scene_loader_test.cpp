@@ -305,6 +305,30 @@ TEST(PredictorSchema, MeasuredListKeysAreReadAndAFallbackBeyondTheLongestWindowI
   }
 }
 
+TEST(PredictorSchema, EnsembleKeysAreReadAndAnEmptyEnsembleIsRefused) {
+  const std::string s1 = kSourceDir + "/launch_configs/scenes/s1_supramax_heel.yaml";
+  EXPECT_EQ(load_scene(s1).predictor->ensemble.members, 1) << "one nudged model by default";
+  const Scene s = load_scene(s1, {parse_override("predictor.ensemble.members=8"),
+                                  parse_override("predictor.ensemble.moisture_sd=0.02"),
+                                  parse_override("predictor.ensemble.observation_error_pa=500"),
+                                  parse_override("predictor.ensemble.analysis_interval_s=5")});
+  ASSERT_TRUE(s.predictor);
+  EXPECT_EQ(s.predictor->ensemble.members, 8);
+  EXPECT_EQ(s.predictor->ensemble.moisture_sd, 0.02);
+  EXPECT_EQ(s.predictor->ensemble.observation_error, 500.0);
+  EXPECT_EQ(s.predictor->ensemble.analysis_interval, 5.0);
+  for (const char* bad : {"predictor.ensemble.members=0", "predictor.ensemble.moisture_sd=-0.01",
+                          "predictor.ensemble.prior_spread_relaxation=1.5"}) {
+    try {
+      load_scene(s1, {parse_override(bad)});
+      ADD_FAILURE() << "expected an error for " << bad;
+    } catch (const SceneError& e) {
+      const std::string key(bad);
+      EXPECT_EQ(e.key_path(), key.substr(0, key.find('='))) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace holdwatch::scene
 

@@ -87,7 +87,9 @@ struct TwinRun {
   /// remaining unliquefied particles (the driest) says less about the initial moisture.
   double correction_at_onset = 0;
   bool onset = false;
-  std::vector<int> suspect;  ///< sensors suspect at the end (hold * 100 + index)
+  std::vector<int> suspect;   ///< sensors suspect at the end (hold * 100 + index)
+  double largest_spread = 0;  ///< of the members' mean saturation [-]
+  bool ordered = true;        ///< p10 <= p50 <= p90 of the nowcast's every sample
 };
 // A transducer fault: what sensor `index` adds to its reading at time t [Pa].
 using SensorFault = std::function<double(int index, double t)>;
@@ -122,7 +124,13 @@ TwinRun twin(double predictor_saturation, bool assimilate, double seconds, doubl
       }
     }
     const double lt = liquefaction::liquefaction_of(truth)->summary().liquefied_fraction;
-    const double lp = p.nowcast()[0].liquefied_fraction;
+    const HoldNowcast& n = p.nowcast()[0];
+    const double lp = n.liquefied_fraction;
+    r.largest_spread = std::max(r.largest_spread, n.saturation_spread);
+    r.ordered = r.ordered && n.liquefied_fraction_range.p10 <= n.liquefied_fraction_range.p50 &&
+                n.liquefied_fraction_range.p50 <= n.liquefied_fraction_range.p90 &&
+                n.cargo_moment_range.p10 <= n.cargo_moment_range.p50 &&
+                n.cargo_moment_range.p50 <= n.cargo_moment_range.p90;
     r.mean_error += std::abs(lt - lp);
     ++samples;
     if (r.t50_truth < 0 && lt >= 0.5) r.t50_truth = t;
@@ -181,6 +189,26 @@ TEST(Predictor, AssimilationCorrectsAMoistureThreePointsTooHigh) {
   EXPECT_LT(nudged.worst_tail_error, 0.2);
 }
 
+// The ensemble nowcast (8 members drawing moisture, hardening scale and fill; an EnKF analysis
+// every second, the V4 container's time scale as the nudging's 5 s) starts with the moisture
+// wrong by 3 points as the nudged model does, and must correct it as well.
+TEST(Predictor, TheEnsembleAnalysisCorrectsAMoistureThreePointsTooLow) {
+  const auto ensemble = [](PredictorDef& d) {
+    d.ensemble.members = 8;
+    d.ensemble.analysis_interval = 1;
+  };
+  const TwinRun blind = twin(0.443, false, 36, 4);
+  const TwinRun analysed = twin(0.443, true, 36, 4, nullptr, ensemble);
+  report("MC -3 points, ensemble of 8", blind, analysed);
+  std::printf("largest saturation spread %.4f\n", analysed.largest_spread);
+  ASSERT_TRUE(analysed.onset);
+  EXPECT_GT(analysed.correction_at_onset, 0.02) << "the members' mean correction moves up";
+  EXPECT_LT(analysed.mean_error, blind.mean_error);
+  EXPECT_LT(analysed.worst_tail_error, 0.2);
+  EXPECT_GT(analysed.largest_spread, 0.005) << "the members disagree";
+  EXPECT_TRUE(analysed.ordered);
+}
+
 // A randomly rolling container (linear oscillator driven by noise) for the forecast tests.
 void feed_random_roll(Predictor& p, double seconds, double& t, Random& rng, double& phi,
                       double& rate, double list = 0, double excitation = 3.0) {
@@ -234,6 +262,27 @@ TEST(Predictor, ForecastIsWellFormedDeterministicAndLeavesTheNowcastAlone) {
     EXPECT_LE(c.probability, 1.0);
   }
   EXPECT_GT(a.wall_seconds, 0.0);
+}
+
+// Forecast member m starts from analysis member m: at the forecast's start its percentiles are
+// the nowcast ensemble's own.
+TEST(Predictor, ForecastMembersStartFromTheAnalysisMembers) {
+  PredictorDef def = v4_predictor(0.5);
+  def.ensemble.members = 4;
+  Predictor p(def);
+  EXPECT_EQ(p.nowcast()[0].members, 4);
+  Random rng(3);
+  double t = 0, phi = 0, rate = 0;
+  feed_random_roll(p, 12, t, rng, phi, rate);
+  ASSERT_TRUE(p.roll_identifier().estimate().valid);
+  const ForecastResult f = p.forecast();
+  ASSERT_TRUE(f.valid);
+  const HoldNowcast& n = p.nowcast()[0];
+  EXPECT_LT(n.cargo_moment_range.p10, n.cargo_moment_range.p90) << "the members part";
+  EXPECT_DOUBLE_EQ(f.cargo_moment[0].p10, n.cargo_moment_range.p10);
+  EXPECT_DOUBLE_EQ(f.cargo_moment[0].p50, n.cargo_moment_range.p50);
+  EXPECT_DOUBLE_EQ(f.cargo_moment[0].p90, n.cargo_moment_range.p90);
+  EXPECT_DOUBLE_EQ(f.liquefied[0][0].p50, n.liquefied_fraction_range.p50);
 }
 
 // The forecast from a nowcast must liquefy at the rate the nowcast goes on to liquefy at under

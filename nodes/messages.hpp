@@ -107,6 +107,14 @@ struct CargoState {
   double cog_shift_y_m = 0;              // [m] transverse shift of the cargo CoG
   double cog_shift_z_m = 0;              // [m] vertical shift of the cargo CoG
   double cargo_moment_nm = 0;            // [N m] heeling moment about x from the cargo shift
+  double liquefied_fraction_p10 = 0;     // [-] over the nowcast's ensemble members
+  double liquefied_fraction_p50 = 0;     // [-] (one member: all three = liquefied_fraction)
+  double liquefied_fraction_p90 = 0;     // [-]
+  double cargo_moment_nm_p10 = 0;        // [N m] over the members
+  double cargo_moment_nm_p50 = 0;        // [N m] (one member: all three = cargo_moment_nm)
+  double cargo_moment_nm_p90 = 0;        // [N m]
+  double saturation_spread = 0;          // [-] std dev of the members' mean saturation
+  std::int32_t ensemble_members = 1;     // [-] members of the nowcast's ensemble (>= 1)
   std::vector<double> pore_pressure_pa;  // [Pa] modelled excess pore pressure, one per sensor
   ModelHealth model_health = ModelHealth::kOk;
 };
@@ -222,7 +230,10 @@ inline auto tie(const Clock& m) {
 }
 inline auto tie(const CargoState& m) {
   return std::tie(m.header, m.hold_index, m.liquefied_fraction, m.mean_saturation, m.cog_shift_y_m,
-                  m.cog_shift_z_m, m.cargo_moment_nm, m.pore_pressure_pa, m.model_health);
+                  m.cog_shift_z_m, m.cargo_moment_nm, m.liquefied_fraction_p10,
+                  m.liquefied_fraction_p50, m.liquefied_fraction_p90, m.cargo_moment_nm_p10,
+                  m.cargo_moment_nm_p50, m.cargo_moment_nm_p90, m.saturation_spread,
+                  m.ensemble_members, m.pore_pressure_pa, m.model_health);
 }
 inline auto tie(const ThresholdForecast& m) {
   return std::tie(m.name, m.probability, m.time_to_crossing_s_p10, m.time_to_crossing_s_p50,

@@ -448,6 +448,14 @@ void PredictorApp::publish_states() {
     s.cog_shift_y_m = n.cog_shift_y;
     s.cog_shift_z_m = n.cog_shift_z;
     s.cargo_moment_nm = n.cargo_moment;
+    s.liquefied_fraction_p10 = n.liquefied_fraction_range.p10;
+    s.liquefied_fraction_p50 = n.liquefied_fraction_range.p50;
+    s.liquefied_fraction_p90 = n.liquefied_fraction_range.p90;
+    s.cargo_moment_nm_p10 = n.cargo_moment_range.p10;
+    s.cargo_moment_nm_p50 = n.cargo_moment_range.p50;
+    s.cargo_moment_nm_p90 = n.cargo_moment_range.p90;
+    s.saturation_spread = n.saturation_spread;
+    s.ensemble_members = n.members;
     s.pore_pressure_pa = n.sensor_pressure;
     const bool sensor_lost =
         std::any_of(lost.begin(), lost.end(), [&](int id) { return id / 100 == n.hold; });

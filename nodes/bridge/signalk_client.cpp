@@ -65,6 +65,9 @@ HoldValues from_cargo_state(const nodes::msg::CargoState& s,
   h.liquefied_fraction = s.liquefied_fraction;
   h.heeling_moment_nm = s.cargo_moment_nm;
   h.mean_saturation = s.mean_saturation;
+  h.liquefied_fraction_range = {s.liquefied_fraction_p10, s.liquefied_fraction_p50,
+                                s.liquefied_fraction_p90};
+  h.heeling_moment_nm_range = {s.cargo_moment_nm_p10, s.cargo_moment_nm_p50, s.cargo_moment_nm_p90};
   if (forecast)
     h.liquefied = crossing(*forecast, "liquefied_fraction_hold_" + std::to_string(s.hold_index));
   return h;
@@ -165,6 +168,10 @@ json values_delta(const std::vector<HoldValues>& holds, const ShipValues& ship,
     add(p + ".liquefiedFraction", h.liquefied_fraction);
     add(p + ".meanSaturation", h.mean_saturation);
     add(p + ".heelingMoment", h.heeling_moment_nm);
+    add(p + ".liquefiedFractionP10", h.liquefied_fraction_range.p10);
+    add(p + ".liquefiedFractionP90", h.liquefied_fraction_range.p90);
+    add(p + ".heelingMomentP10", h.heeling_moment_nm_range.p10);
+    add(p + ".heelingMomentP90", h.heeling_moment_nm_range.p90);
     if (h.liquefied) {
       add(p + ".liquefiedProbability", h.liquefied->probability);
       add(p + ".timeToLiquefiedP10", seconds_or_null(h.liquefied->time_p10_s));
@@ -203,6 +210,14 @@ json meta_delta(const std::vector<HoldValues>& holds) {
     add(p + ".liquefiedFraction", meta_value("ratio", "liquefied fraction of the cargo mass"));
     add(p + ".meanSaturation", meta_value("ratio", "mean saturation of the cargo's pore space"));
     add(p + ".heelingMoment", meta_value("Nm", "cargo heeling moment about the ship's x axis"));
+    add(p + ".liquefiedFractionP10",
+        meta_value("ratio", "liquefied fraction, p10 over the nowcast's ensemble members"));
+    add(p + ".liquefiedFractionP90",
+        meta_value("ratio", "liquefied fraction, p90 over the nowcast's ensemble members"));
+    add(p + ".heelingMomentP10",
+        meta_value("Nm", "cargo heeling moment, p10 over the nowcast's ensemble members"));
+    add(p + ".heelingMomentP90",
+        meta_value("Nm", "cargo heeling moment, p90 over the nowcast's ensemble members"));
     add(p + ".liquefiedProbability", meta_value("ratio",
                                                 "probability that the liquefied fraction reaches "
                                                 "the forecast threshold within the horizon"));

@@ -10,6 +10,12 @@
 //   environment.cargo.hold<k>.liquefiedFraction    [ratio]  liquefied fraction of the cargo mass
 //   environment.cargo.hold<k>.meanSaturation       [ratio]  mean saturation of the pore space
 //   environment.cargo.hold<k>.heelingMoment        [Nm]     cargo heeling moment about x
+//   environment.cargo.hold<k>.liquefiedFractionP10|P90  [ratio]  p10|p90 of the liquefied
+//                                                   fraction over the nowcast's ensemble members
+//                                                   (CargoState liquefied_fraction_p10|p90; with
+//                                                   one member both = liquefiedFraction)
+//   environment.cargo.hold<k>.heelingMomentP10|P90 [Nm]     p10|p90 of the cargo heeling moment
+//                                                   over the nowcast's members
 //   environment.cargo.hold<k>.liquefiedProbability [ratio]  share of the forecast members whose
 //                                                   liquefied fraction reaches the forecast's
 //                                                   threshold (predictor.forecast.
@@ -91,16 +97,18 @@ struct CrossingValues {
   double time_p10_s = 0, time_p50_s = 0, time_p90_s = 0;
 };
 
+struct Band {
+  double p10 = 0, p50 = 0, p90 = 0;
+};
+
 struct HoldValues {
   int hold = 1;                             ///< hold number k, 1-based
   double liquefied_fraction = 0;            ///< [-]
   double heeling_moment_nm = 0;             ///< [N m]
   double mean_saturation = 0;               ///< [-]
+  Band liquefied_fraction_range;            ///< [-] over the nowcast's ensemble members
+  Band heeling_moment_nm_range;             ///< [N m] over the nowcast's ensemble members
   std::optional<CrossingValues> liquefied;  ///< the hold's crossing; none before a forecast has it
-};
-
-struct Band {
-  double p10 = 0, p50 = 0, p90 = 0;
 };
 
 /// The ship's values of one forecast (see the paths above).

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 
 #include "nodes/predictor_app.hpp"
 #include "nodes/transport/inprocess_transport.hpp"
@@ -86,6 +87,36 @@ TEST(Voyage, T1PublishesEveryOutputAndRepeatsExactly) {
   EXPECT_EQ(a.states, b.states);
   EXPECT_EQ(a.warnings, b.warnings);
   EXPECT_EQ(a.forecasts, b.forecasts);
+}
+
+// /cargo/<k>/state carries the nowcast ensemble's spread: ordered percentiles that bracket the
+// mean, at least one member, and with a single member the percentiles are the value itself.
+TEST(PredictorApp, PublishedStatesCarryTheNowcastEnsemble) {
+  hn::VoyageConfig c;
+  c.duration_s = 10;
+  const hn::VoyageResult r = hn::run_voyage(scene(), c);
+  ASSERT_EQ(r.states.size(), 1u);
+  ASSERT_GE(r.states[0].size(), 5u);
+  for (const msg::CargoState& s : r.states[0]) {
+    SCOPED_TRACE("t " + std::to_string(msg::toSeconds(s.header.stamp_ns)));
+    EXPECT_GE(s.ensemble_members, 1);
+    EXPECT_LE(s.liquefied_fraction_p10, s.liquefied_fraction_p50);
+    EXPECT_LE(s.liquefied_fraction_p50, s.liquefied_fraction_p90);
+    EXPECT_GE(s.liquefied_fraction_p10, 0.0);
+    EXPECT_LE(s.liquefied_fraction_p90, 1.0);
+    EXPECT_LE(s.cargo_moment_nm_p10, s.cargo_moment_nm_p50);
+    EXPECT_LE(s.cargo_moment_nm_p50, s.cargo_moment_nm_p90);
+    EXPECT_TRUE(std::isfinite(s.cargo_moment_nm_p10) && std::isfinite(s.cargo_moment_nm_p90));
+    EXPECT_GE(s.saturation_spread, 0.0);
+    EXPECT_TRUE(std::isfinite(s.saturation_spread));
+    if (s.ensemble_members == 1) {
+      EXPECT_EQ(s.liquefied_fraction_p10, s.liquefied_fraction);
+      EXPECT_EQ(s.liquefied_fraction_p50, s.liquefied_fraction);
+      EXPECT_EQ(s.liquefied_fraction_p90, s.liquefied_fraction);
+      EXPECT_EQ(s.cargo_moment_nm_p50, s.cargo_moment_nm);
+      EXPECT_EQ(s.saturation_spread, 0.0);
+    }
+  }
 }
 
 TEST(PredictorApp, BadInputIsCountedNotFatal) {

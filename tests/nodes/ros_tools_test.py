@@ -271,6 +271,12 @@ def check_bags(env, recorded, committed):
     stamps = [s.header.stamp.to_sec() for s in states]
     check(stamps == sorted(stamps) and stamps[-1] > DURATION_S - 5, "cargo state stamps %s" % stamps[-3:])
     check(all(s.hold_index == 1 and 0 <= s.liquefied_fraction <= 1 for s in states), "cargo state values")
+    check(all(s.ensemble_members >= 1 and s.saturation_spread >= 0 and
+              s.liquefied_fraction_p10 <= s.liquefied_fraction_p50 <= s.liquefied_fraction_p90 and
+              s.cargo_moment_p10 <= s.cargo_moment_p50 <= s.cargo_moment_p90 for s in states),
+          "cargo state ensemble: members %d, liquefied fraction p10/p50/p90 %s"
+          % (states[-1].ensemble_members, (states[-1].liquefied_fraction_p10, states[-1].liquefied_fraction_p50,
+                                          states[-1].liquefied_fraction_p90)))
     check(len(got.get("/cargo/forecast", [])) >= 2, "recorded forecasts")
     check(any(w.alert_id == 9201 for w in got.get("/stability/warning", [])), "recorded warnings")
 

@@ -13,5 +13,13 @@ float64 mean_saturation      # [-] mean degree of saturation 0..1 of the pore sp
 float64 cog_shift_y          # [m] transverse shift of the cargo centre of gravity from upright
 float64 cog_shift_z          # [m] vertical shift of the cargo centre of gravity from upright
 float64 cargo_moment         # [N m] heeling moment about x from the cargo shift
+float64 liquefied_fraction_p10  # [-] p10 of liquefied_fraction over the nowcast's ensemble members
+float64 liquefied_fraction_p50  # [-] median (p50) of liquefied_fraction over the members
+float64 liquefied_fraction_p90  # [-] p90 of liquefied_fraction over the members
+float64 cargo_moment_p10     # [N m] p10 of cargo_moment over the members
+float64 cargo_moment_p50     # [N m] median (p50) of cargo_moment over the members
+float64 cargo_moment_p90     # [N m] p90 of cargo_moment over the members
+float64 saturation_spread    # [-] standard deviation of the members' mean_saturation (0: one member)
+int32 ensemble_members       # [-] ensemble members of the nowcast (>= 1; 1: percentiles = value)
 float64[] pore_pressure      # [Pa] modelled excess pore pressure at each sensor j (one per sensor)
 uint8 model_health           # [enum] HEALTH_*

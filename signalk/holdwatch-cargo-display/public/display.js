@@ -6,7 +6,8 @@
 //   POST /signalk/v2/api/notifications/<id>/acknowledge | /silence    the buttons
 // The bridge (nodes/bridge/signalk_client.hpp lists the paths, units and meanings) publishes
 //   per hold k  environment.cargo.hold<k>.liquefiedFraction, .meanSaturation [ratio],
-//               .heelingMoment [N m], .liquefiedProbability [ratio],
+//               .liquefiedFractionP10|P90 [ratio] (over the nowcast's ensemble members),
+//               .heelingMoment, .heelingMomentP10|P90 [N m], .liquefiedProbability [ratio],
 //               .timeToLiquefiedP10|P50|P90 [s from the forecast's start; null: no crossing]
 //   the ship    environment.cargo.ship.listFromCargo [rad], .residualArea [m rad] (at the
 //               forecast's start), .predictedHeel|P10|P90 [rad], .predictedResidualArea|P10|P90
@@ -48,6 +49,7 @@
   };
   const FORMAT_OF = {
     liquefiedFraction: format.fraction, meanSaturation: format.fraction, heelingMoment: format.moment,
+    liquefiedFractionP10: format.fraction, liquefiedFractionP90: format.fraction,
     liquefiedProbability: format.probability, timeToLiquefiedP10: format.seconds,
     timeToLiquefiedP50: format.seconds, timeToLiquefiedP90: format.seconds,
     listFromCargo: format.angle, predictedHeel: format.angle, predictedHeelP10: format.angle,
@@ -229,6 +231,8 @@
     return el('div', { class: 'hold', 'data-hold': k }, [
       el('h3', { text: 'HOLD ' + k }),
       row('Liquefied fraction', shown(base + '.liquefiedFraction', 'big'), bar),
+      row('Nowcast range', note('p10 '), shown(base + '.liquefiedFractionP10'), note(' – p90 '),
+        shown(base + '.liquefiedFractionP90'), note(' over the nowcast\'s members')),
       row('Time to 50 %', ...band(base + '.timeToLiquefiedP50', base + '.timeToLiquefiedP10', base + '.timeToLiquefiedP90'),
         note(' from the forecast\'s start')),
       row('Probability in the horizon', shown(base + '.liquefiedProbability')),

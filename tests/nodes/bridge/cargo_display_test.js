@@ -7,9 +7,9 @@
 //       moment (a value the server does not have yet reads "no value yet"); ACK clicked on cargoLiquefied (hold 1) and SILENCE on liquefactionForecast reach
 //       the alert manager (its bamState comes back through the bridge to the server and page)
 //   node cargo_display_test.js final <server port> <devtools port> <replay out dir> <replay stderr>
-//       after the replay: every value the display shows (per hold the liquefied fraction, mean
-//       saturation, heeling moment, time to 50 % p10/p50/p90 and its probability; for the ship
-//       the measured list, the list from the cargo, the heel, liquefied fraction and residual
+//       after the replay: every value the display shows (per hold the liquefied fraction and its
+//       nowcast p10/p90, mean saturation, heeling moment, time to 50 % p10/p50/p90 and its
+//       probability; for the ship the measured list, the list from the cargo, the heel, liquefied fraction and residual
 //       area forecast bands, the residual area, the horizon) is on the server and shown equal to
 //       it, nothing reads "not published"; the alert list equals the server's
 //       notifications and the alert manager's last state (warnings.csv), the bridge counted the
@@ -27,7 +27,8 @@ const PAGE = SK + '/holdwatch-cargo-display/';
 const ACK_PATH = 'notifications.cargo.hold1.cargoLiquefied';
 const SILENCE_PATH = 'notifications.cargo.hold1.liquefactionForecast';
 // What the display shows per hold (environment.cargo.hold<k>.*) and for the ship.
-const HOLD_VALUES = ['liquefiedFraction', 'meanSaturation', 'heelingMoment', 'liquefiedProbability',
+const HOLD_VALUES = ['liquefiedFraction', 'liquefiedFractionP10', 'liquefiedFractionP90', 'meanSaturation',
+  'heelingMoment', 'liquefiedProbability',
   'timeToLiquefiedP10', 'timeToLiquefiedP50', 'timeToLiquefiedP90'];
 const SHIP_VALUES = ['measuredList', 'listFromCargo', 'residualArea', 'predictedHeel',
   'predictedHeelP10', 'predictedHeelP90', 'predictedLiquefiedFraction', 'predictedLiquefiedFractionP10',
@@ -47,6 +48,7 @@ const angle = deg;
 const area = (v) => v.toFixed(3) + ' m·rad';
 const FORMAT = {
   liquefiedFraction: fraction, meanSaturation: fraction, heelingMoment: (v) => (v / 1e6).toFixed(1) + ' MN·m',
+  liquefiedFractionP10: fraction, liquefiedFractionP90: fraction,
   liquefiedProbability: (v) => (v * 100).toFixed(0) + ' %',
   timeToLiquefiedP10: seconds, timeToLiquefiedP50: seconds, timeToLiquefiedP90: seconds,
   listFromCargo: angle, predictedHeel: angle, predictedHeelP10: angle, predictedHeelP90: angle,

@@ -247,6 +247,13 @@ TEST_F(SignalKTest, CargoValuesAndAlarmReadBackOverRest) {
   s1.liquefied_fraction = 0.42;
   s1.cargo_moment_nm = 3.1e7;
   s1.mean_saturation = 0.93;
+  s1.liquefied_fraction_p10 = 0.31;
+  s1.liquefied_fraction_p50 = 0.41;
+  s1.liquefied_fraction_p90 = 0.58;
+  s1.cargo_moment_nm_p10 = 2.2e7;
+  s1.cargo_moment_nm_p50 = 3.0e7;
+  s1.cargo_moment_nm_p90 = 4.4e7;
+  s1.ensemble_members = 8;
   s2.hold_index = 2;
   s2.liquefied_fraction = 0.05;
   s2.cargo_moment_nm = 1.0e6;
@@ -268,6 +275,11 @@ TEST_F(SignalKTest, CargoValuesAndAlarmReadBackOverRest) {
   const json& h1 = cargo["hold1"];
   EXPECT_DOUBLE_EQ(h1["heelingMoment"]["value"].get<double>(), 3.1e7);
   EXPECT_DOUBLE_EQ(h1["meanSaturation"]["value"].get<double>(), 0.93);
+  EXPECT_DOUBLE_EQ(h1["liquefiedFractionP10"]["value"].get<double>(), 0.31);
+  EXPECT_DOUBLE_EQ(h1["liquefiedFractionP90"]["value"].get<double>(), 0.58);
+  EXPECT_DOUBLE_EQ(h1["heelingMomentP10"]["value"].get<double>(), 2.2e7);
+  EXPECT_DOUBLE_EQ(h1["heelingMomentP90"]["value"].get<double>(), 4.4e7);
+  EXPECT_EQ(h1["liquefiedFractionP90"]["meta"]["units"], "ratio");
   EXPECT_DOUBLE_EQ(h1["liquefiedProbability"]["value"].get<double>(), 0.75);
   EXPECT_DOUBLE_EQ(h1["timeToLiquefiedP10"]["value"].get<double>(), 12);
   EXPECT_DOUBLE_EQ(h1["timeToLiquefiedP50"]["value"].get<double>(), 30);
@@ -478,6 +490,12 @@ TEST(SignalKPaths, PublishedPathsAndUnits) {
   cs.hold_index = 3;
   cs.liquefied_fraction = 0.2;
   cs.mean_saturation = 0.8;
+  cs.liquefied_fraction_p10 = 0.15;
+  cs.liquefied_fraction_p50 = 0.19;
+  cs.liquefied_fraction_p90 = 0.27;
+  cs.cargo_moment_nm_p10 = -2e5;
+  cs.cargo_moment_nm_p50 = 1e5;
+  cs.cargo_moment_nm_p90 = 4e5;
   const HoldValues h = from_cargo_state(cs, &f);
   EXPECT_FALSE(h.liquefied.has_value()) << "the forecast has no crossing of hold 3";
   ShipValues ship;
@@ -489,7 +507,11 @@ TEST(SignalKPaths, PublishedPathsAndUnits) {
   std::vector<std::string> paths;
   for (const auto& [p, v] : values) paths.push_back(p);
   const std::vector<std::string> want = {"environment.cargo.hold3.heelingMoment",
+                                         "environment.cargo.hold3.heelingMomentP10",
+                                         "environment.cargo.hold3.heelingMomentP90",
                                          "environment.cargo.hold3.liquefiedFraction",
+                                         "environment.cargo.hold3.liquefiedFractionP10",
+                                         "environment.cargo.hold3.liquefiedFractionP90",
                                          "environment.cargo.hold3.meanSaturation",
                                          "environment.cargo.ship.forecastHorizon",
                                          "environment.cargo.ship.listFromCargo",
@@ -506,6 +528,11 @@ TEST(SignalKPaths, PublishedPathsAndUnits) {
                                          "environment.cargo.ship.residualArea"};
   EXPECT_EQ(paths, want);
   EXPECT_EQ(values["environment.cargo.ship.measuredList"], 0.01);
+  EXPECT_EQ(values["environment.cargo.hold3.liquefiedFraction"], 0.2) << "the mean, not p50";
+  EXPECT_EQ(values["environment.cargo.hold3.liquefiedFractionP10"], 0.15);
+  EXPECT_EQ(values["environment.cargo.hold3.liquefiedFractionP90"], 0.27);
+  EXPECT_EQ(values["environment.cargo.hold3.heelingMomentP10"], -2e5);
+  EXPECT_EQ(values["environment.cargo.hold3.heelingMomentP90"], 4e5);
   const json m = meta_delta({h});
   std::map<std::string, std::string> units;
   for (const json& v : m["updates"][0]["meta"])
@@ -515,12 +542,14 @@ TEST(SignalKPaths, PublishedPathsAndUnits) {
   EXPECT_EQ(units["environment.cargo.hold3.timeToLiquefiedP90"], "s");
   EXPECT_EQ(units["environment.cargo.hold3.liquefiedProbability"], "ratio");
   EXPECT_EQ(units["environment.cargo.ship.predictedResidualAreaP10"], "m rad");
+  EXPECT_EQ(units["environment.cargo.hold3.liquefiedFractionP90"], "ratio");
+  EXPECT_EQ(units["environment.cargo.hold3.heelingMomentP10"], "Nm");
   // Hold 1 crosses: probability and the three times; no ship values before a forecast or list.
   cs.hold_index = 1;
   const json d1 = values_delta({from_cargo_state(cs, &f)}, ShipValues{}, "holdwatch");
   std::map<std::string, json> v1;
   for (const json& v : d1["updates"][0]["values"]) v1[v["path"].get<std::string>()] = v["value"];
-  EXPECT_EQ(v1.size(), 7u);
+  EXPECT_EQ(v1.size(), 11u);
   EXPECT_EQ(v1["environment.cargo.hold1.liquefiedProbability"], 0.75);
   EXPECT_EQ(v1["environment.cargo.hold1.timeToLiquefiedP10"], 12.0);
   EXPECT_EQ(v1["environment.cargo.hold1.timeToLiquefiedP90"], 48.0);

@@ -79,6 +79,14 @@ m::CargoState sample<m::CargoState>(int i) {
   c.cog_shift_y_m = v(i, 3);
   c.cog_shift_z_m = -v(i, 4);
   c.cargo_moment_nm = 1e6 * v(i, 5);
+  c.liquefied_fraction_p10 = v(i, 7);
+  c.liquefied_fraction_p50 = v(i, 8);
+  c.liquefied_fraction_p90 = v(i, 9);
+  c.cargo_moment_nm_p10 = -1e6 * v(i, 10);
+  c.cargo_moment_nm_p50 = 1e6 * v(i, 11);
+  c.cargo_moment_nm_p90 = 1e6 * v(i, 12);
+  c.saturation_spread = v(i, 13);
+  c.ensemble_members = 3 + 5 * i;
   c.pore_pressure_pa = series(i, 6, i % 5);
   c.model_health = static_cast<m::ModelHealth>(i % 3);
   return c;

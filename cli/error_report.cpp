@@ -29,7 +29,7 @@ struct RollRecord {
 };
 
 // The S1 ship rolling in its sea with the cargo rigid: hull model only, fine step.
-RollRecord ship_roll(const scene::Scene& s, double duration) {
+RollRecord ship_roll(const scene::Scene& s, double duration, double h = 0.02) {
   const scene::HullComponent& hull = *s.hull;
   const waves::WaveField field = coupled::make_wave_field(*s.waves);
   const waves::BeamSeaRollExcitation excitation(field, hull.ship.coefficients.displacement,
@@ -38,7 +38,6 @@ RollRecord ship_roll(const scene::Scene& s, double duration) {
   const hull::RollModel model(hull.ship.coefficients, hull.ship.gz);
   hull::RollState st = model.initial_state(0.0, 0.0, 0.0, excitation.moment(0.0), 0.0);
   RollRecord r;
-  const double h = 0.02;
   r.t.push_back(0);
   r.roll.push_back(0);
   while (st.time < duration + 1) {
@@ -329,6 +328,81 @@ int forecast_command(const std::vector<std::string>& args) {
   return 0;
 }
 
+// The whole predictor on S1 (two monitored holds, 100 Hz IMU, two transducers a hold at 2 Hz,
+// alerts every second, forecasts when due) as a share of this machine's two cores, the
+// single-model predictor and the ensemble side by side in one run (performance.md's budget).
+int budget_command(const std::vector<std::string>& args) {
+  int members = 8;
+  double duration = 300;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--members" && i + 1 < args.size())
+      members = std::stoi(args[++i]);
+    else if (args[i] == "--duration" && i + 1 < args.size())
+      duration = std::stod(args[++i]);
+    else
+      throw std::invalid_argument("unknown option " + args[i]);
+  }
+  if (members < 1 || !(duration > 0)) {
+    throw std::invalid_argument("--members must be at least 1 and --duration positive");
+  }
+  const std::string file =
+      std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes/s1_supramax_liquefaction.yaml";
+  const scene::Scene s = scene::load_scene(file);
+  const RollRecord roll = ship_roll(s, duration, 0.01);
+  std::printf(
+      "S1: %zu monitored holds, %.0f s, IMU 100 Hz, readings 2 Hz, forecasts of %d members "
+      "every %.0f s on %d threads\n",
+      s.predictor->holds.size(), duration, s.predictor->forecast.members,
+      s.predictor->forecast.period, s.predictor->forecast.threads);
+  std::printf("%8s %12s %12s %10s %14s\n", "members", "build_cpu_s", "run_cpu_s", "forecasts",
+              "share_2_cores");
+  for (const int m : {1, members}) {
+    predictor::PredictorDef def = *s.predictor;
+    def.ensemble.members = m;
+    const std::clock_t c0 = std::clock();
+    predictor::Predictor p(def);
+    const std::clock_t c1 = std::clock();
+    const predictor::MemberExecutor executor = nodes::member_threads(def.forecast.threads);
+    int forecasts = 0;
+    double next_reading = 0.5, next_assessment = 1;
+    for (std::size_t k = 1; k < roll.t.size() && roll.t[k] <= duration; ++k) {
+      const double t = roll.t[k];
+      predictor::ImuInput in;
+      in.stamp = t;
+      in.frame_id = "imu_link";
+      in.roll = roll.roll[k];
+      in.roll_rate = (roll.roll[k] - roll.roll[k - 1]) / (t - roll.t[k - 1]);
+      in.accel_y = 9.81 * std::sin(in.roll);
+      in.accel_z = 9.81 * std::cos(in.roll);
+      p.on_imu(in, t);
+      p.advance();
+      if (t >= next_reading) {
+        // A steady 2 kPa suction at every transducer: a reading's work does not depend on it.
+        for (const predictor::MonitoredHoldDef& h : def.holds) {
+          for (const predictor::SensorPlacement& sp : h.sensors) {
+            p.on_pressure(h.hold, sp.index, t, kAtmosphericPressure - 2000, t);
+          }
+        }
+        next_reading += 0.5;
+      }
+      if (t >= next_assessment) {
+        p.assess(t);
+        next_assessment += 1;
+      }
+      if (p.forecast_due(t)) {
+        p.take_forecast(p.forecast(0, executor));
+        ++forecasts;
+      }
+    }
+    const double build = static_cast<double>(c1 - c0) / CLOCKS_PER_SEC;
+    const double run = static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC;
+    std::printf("%8d %12.2f %12.2f %10d %13.1f%%\n", m, build, run, forecasts,
+                100 * run / duration / 2);
+  }
+  std::printf("target: the ensemble's run within 50%% of the 2 cores (the build is once)\n");
+  return 0;
+}
+
 int stability_command(const std::vector<std::string>& args) {
   const bool quick = !args.empty() && args[0] == "--quick";
   const std::vector<SweepRow> rows = stability_sweep(quick);
@@ -353,7 +427,9 @@ int bench_command(const std::vector<std::string>& args) {
     if (args[0] == "error") return error_command(rest);
     if (args[0] == "forecast") return forecast_command(rest);
     if (args[0] == "stability") return stability_command(rest);
-    throw std::invalid_argument("unknown benchmark '" + args[0] + "' (error, forecast, stability)");
+    if (args[0] == "budget") return budget_command(rest);
+    throw std::invalid_argument("unknown benchmark '" + args[0] +
+                                "' (error, forecast, stability, budget)");
   } catch (const std::exception& e) {
     std::cerr << "holdwatch bench: " << e.what() << "\n";
     return 1;

@@ -40,6 +40,8 @@ void usage(std::ostream& out) {
          "fidelity level\n"
          "  bench forecast [--history S]                            nowcast and forecast speed on "
          "S1\n"
+         "  bench budget [--members M] [--duration S]               the whole predictor on S1 "
+         "(100 Hz IMU, forecasts), one model and an ensemble of M, as a share of 2 cores\n"
          "  bench stability [--quick]                               stiff and extreme cases: "
          "stable / refused / failed\n"
          "  bench replay [--bag FILE | --scene S --duration S]      replay speed against real time "

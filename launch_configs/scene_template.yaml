@@ -208,7 +208,8 @@ waves:
 #                                   # draws the moisture, hardening scale and fill, and a stochastic
 #                                   # EnKF updates them all; forecast members start from them
 #     moisture_sd: 0.01             # std of a member's cargo-wide moisture offset (wet basis) [-]
-#     hardening_log_sd: 0.69        # std of ln(hardening scale) of a member [-]
+#     hardening_log_sd: 0           # std of ln(hardening scale) of a member [-], analysed from
+#                                   # the excess pore pressure (0: every member the declared one)
 #     analysis_interval_s: 10       # time between analyses [s]
 #     observation_error_pa: 300     # std of reading minus model at a sensor [Pa]
 #     prior_spread_relaxation: 0.5  # RTPS alpha: share of the prior spread kept [-]

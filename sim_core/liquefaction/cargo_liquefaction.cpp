@@ -555,6 +555,11 @@ double CargoLiquefaction::pore_pressure(std::size_t i) const {
   return pore_water_pressure(def_.soil_water, saturation_[i]) + excess_pore_pressure_[i];
 }
 
+void CargoLiquefaction::set_plastic_modulus_number(double k_g_p) {
+  require(std::isfinite(k_g_p) && k_g_p > 0, "set_plastic_modulus_number: K_G^p must be > 0");
+  def_.ubcsand.k_g_p = k_g_p;
+}
+
 void CargoLiquefaction::set_particle_state(std::size_t i, double saturation, double void_ratio) {
   if (i >= saturation_.size()) throw std::out_of_range("set_particle_state: no such particle");
   require(std::isfinite(saturation) && saturation >= 0 && saturation <= def_.ubcsand.s_sat,

@@ -167,6 +167,10 @@ class CargoLiquefaction final : public dem::ParticleProcess {
   /// Overwrites particle i's saturation and void ratio (state transfer, assimilation, tests);
   /// the friction of every particle is rewritten from its saturation at the next update.
   void set_particle_state(std::size_t i, double saturation, double void_ratio);
+  /// Sets the plastic shear modulus number K_G^p (the ensemble nowcast's estimate of a coarse
+  /// bed's hardening); it takes effect at the next update. Throws std::invalid_argument unless
+  /// finite and > 0.
+  void set_plastic_modulus_number(double k_g_p);
 
  private:
   void gather(std::size_t i, ParticleLiquefactionState& s) const;

@@ -122,12 +122,14 @@ Predictor::Predictor(const PredictorDef& def)
       member.model->use_external_kinematics(true);
       if (h.with_liquefaction) liquefaction::attach_liquefaction(*member.model, liquefaction);
       member.cog0 = member.model->observe().centre_of_gravity;
+      member.log_hardening = member_count > 1 ? log_hardening[mi] : 0.0;
       rt.members.push_back(std::move(member));
     }
     rt.scale = h.hold_length / h.model.thickness;
     for (std::size_t s = 0; s < h.sensors.size(); ++s) rt.guards.emplace_back(def_.pressure_guard);
     rt.check = SensorCheck(def_.sensor_check, h.sensors.size());
     rt.target_sum.assign(h.sensors.size(), 0.0);
+    rt.gauge_sum.assign(h.sensors.size(), 0.0);
     rt.target_count.assign(h.sensors.size(), 0);
     holds_.push_back(std::move(rt));
     HoldNowcast n;
@@ -474,6 +476,7 @@ GuardResult Predictor::on_pressure(int hold, int index, double stamp, double pre
         return r;
       }
       h.target_sum[s] += target;
+      h.gauge_sum[s] += pressure - kAtmosphericPressure;
       ++h.target_count[s];
       if (h.last_analysis < -1e299) h.last_analysis = stamp;
       if (stamp - h.last_analysis >= def_.ensemble.analysis_interval) {
@@ -543,20 +546,25 @@ void Predictor::analyse(std::size_t hold) {
   }
   const auto clear = [&] {
     std::fill(h.target_sum.begin(), h.target_sum.end(), 0.0);
+    std::fill(h.gauge_sum.begin(), h.gauge_sum.end(), 0.0);
     std::fill(h.target_count.begin(), h.target_count.end(), 0);
   };
   if (observed.empty() || !liquefaction::liquefaction_of(*h.members[0].model)) return clear();
   // State: row 0 the mean saturation of the cargo's unliquefied particles, row 1 + a that of the
-  // unliquefied particles near observed sensor a; observation a: the mean suction there.
+  // unliquefied particles near observed sensor a, row 1 + p the member's ln K_G^p scale.
+  // Observation a: the mean suction near sensor a; observation p + a: the mean gauge pore
+  // pressure there, excess included, which tells how fast the bed builds pore pressure (the
+  // hardening) once it is saturated.
   const Eigen::Index members = static_cast<Eigen::Index>(h.members.size());
   const Eigen::Index p = static_cast<Eigen::Index>(observed.size());
   EnsembleAnalysisInput in;
-  in.predicted.resize(p, members);
-  in.observed.resize(p);
-  in.error_sd = Eigen::VectorXd::Constant(p, def_.ensemble.observation_error);
-  in.mask = Eigen::MatrixXd::Zero(1 + p, p);
+  const Eigen::Index hardening_row = 1 + p;
+  in.predicted.resize(2 * p, members);
+  in.observed.resize(2 * p);
+  in.error_sd = Eigen::VectorXd::Constant(2 * p, def_.ensemble.observation_error);
+  in.mask = Eigen::MatrixXd::Zero(2 + p, 2 * p);
   in.prior_spread_relaxation = def_.ensemble.prior_spread_relaxation;
-  Eigen::MatrixXd state(1 + p, members);
+  Eigen::MatrixXd state(2 + p, members);
   for (Eigen::Index k = 0; k < members; ++k) {
     const dem::CargoModel& m = *h.members[static_cast<std::size_t>(k)].model;
     const liquefaction::CargoLiquefaction& liq = *liquefaction::liquefaction_of(m);
@@ -568,16 +576,21 @@ void Predictor::analyse(std::size_t hold) {
       ++count;
     }
     state(0, k) = count > 0 ? sum / count : liq.summary().mean_saturation;
+    state(hardening_row, k) = h.members[static_cast<std::size_t>(k)].log_hardening;
     for (Eigen::Index a = 0; a < p; ++a) {
-      const NearSensor near = model_near_sensor(m, sensors[observed[static_cast<std::size_t>(a)]]);
+      const SensorPlacement& s = sensors[observed[static_cast<std::size_t>(a)]];
+      const NearSensor near = model_near_sensor(m, s);
       in.predicted(a, k) = near.suction;
+      in.predicted(p + a, k) = model_sensor_pressure(m, s);
       state(1 + a, k) = near.count > 0 ? near.saturation : state(0, k);
     }
   }
   for (Eigen::Index a = 0; a < p; ++a) {
     const std::size_t s = observed[static_cast<std::size_t>(a)];
     in.observed(a) = h.target_sum[s] / h.target_count[s];
+    in.observed(p + a) = h.gauge_sum[s] / h.target_count[s];
     in.mask(1 + a, a) = 1;
+    in.mask(hardening_row, p + a) = 1;
     // As in the nudging: only suction against suction tells the cargo-wide moisture; a
     // saturated reading, or members saturated there, correct only the sensor's surroundings.
     if (in.observed(a) < 0 && in.predicted.row(a).mean() < 0) in.mask(0, a) = 1;
@@ -612,6 +625,10 @@ void Predictor::analyse(std::size_t hold) {
       liq->set_particle_state(i, si, liq->void_ratio()[i]);
     }
     member.correction += wide;
+    // The hardening scale within a factor e^3 of the declared one either way.
+    member.log_hardening = std::clamp(state(hardening_row, k), -3.0, 3.0);
+    liq->set_plastic_modulus_number(def_.holds[hold].liquefaction.ubcsand.k_g_p *
+                                    std::exp(member.log_hardening));
   }
 }
 

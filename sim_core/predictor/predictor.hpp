@@ -107,8 +107,10 @@ struct EnsembleDef {
   /// the declared moisture's uncertainty (sampling and oven-drying of a shipper's test).
   double moisture_sd = 0.01;
   /// Standard deviation of ln(hardening scale) of each member [-]: how far the coarse bed's
-  /// compaction rate may be from the full bed's.
-  double hardening_log_sd = 0.69;
+  /// compaction rate may be from the full bed's; analysed from the excess pore pressure. 0 by
+  /// default: at 0.69 the gate's calibration voyages' nowcast error grew from 0.083 to 0.21
+  /// (unanalysed), and the analysed V4 twin liquefied 6 s late (predictor_test.cpp).
+  double hardening_log_sd = 0;
   double analysis_interval = 10;  ///< time between analyses [s]
   /// Standard deviation of a reading's suction minus a member's at the sensor [Pa]: the
   /// transducer's noise and, mostly, what a coarse bed cannot represent around one point.
@@ -301,7 +303,8 @@ class Predictor {
           correction(o.correction) {}
     std::unique_ptr<dem::CargoModel> model;
     Vec2 cog0;
-    double correction = 0;  ///< accumulated cargo-wide saturation change [-]
+    double correction = 0;     ///< accumulated cargo-wide saturation change [-]
+    double log_hardening = 0;  ///< ln(K_G^p / the declared K_G^p), drawn and then analysed [-]
   };
   struct HoldRuntime {
     std::vector<Member> members;
@@ -310,6 +313,7 @@ class Predictor {
     SensorCheck check;
     // The trusted readings' suction targets since the last analysis, per sensor.
     std::vector<double> target_sum;
+    std::vector<double> gauge_sum;  ///< and their gauge pressures (excess included) [Pa]
     std::vector<int> target_count;
     double last_analysis = -1e300;
     long analyses = 0;

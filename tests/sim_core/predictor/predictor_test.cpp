@@ -189,9 +189,11 @@ TEST(Predictor, AssimilationCorrectsAMoistureThreePointsTooHigh) {
   EXPECT_LT(nudged.worst_tail_error, 0.2);
 }
 
-// The ensemble nowcast (8 members drawing moisture, hardening scale and fill; an EnKF analysis
-// every second, the V4 container's time scale as the nudging's 5 s) starts with the moisture
-// wrong by 3 points as the nudged model does, and must correct it as well.
+// The ensemble nowcast (8 members drawing moisture and fill; an EnKF analysis every second, the
+// V4 container's time scale as the nudging's 5 s) starts with the moisture wrong by 3 points as
+// the nudged model does, and must correct it. With the hardening scale drawn as well (and
+// analysed from the excess pore pressure; 4 members) it must stay finite and ordered; its error
+// is printed (8 members: 0.076 in one run, the blind model's: why the default draws none).
 TEST(Predictor, TheEnsembleAnalysisCorrectsAMoistureThreePointsTooLow) {
   const auto ensemble = [](PredictorDef& d) {
     d.ensemble.members = 8;
@@ -207,6 +209,15 @@ TEST(Predictor, TheEnsembleAnalysisCorrectsAMoistureThreePointsTooLow) {
   EXPECT_LT(analysed.worst_tail_error, 0.2);
   EXPECT_GT(analysed.largest_spread, 0.005) << "the members disagree";
   EXPECT_TRUE(analysed.ordered);
+  const TwinRun hardening = twin(0.443, true, 36, 4, nullptr, [&](PredictorDef& d) {
+    ensemble(d);
+    d.ensemble.members = 4;
+    d.ensemble.hardening_log_sd = 0.69;
+  });
+  report("MC -3 points, ensemble of 4 drawing the hardening scale", blind, hardening);
+  EXPECT_TRUE(hardening.ordered);
+  EXPECT_TRUE(std::isfinite(hardening.mean_error));
+  EXPECT_GT(hardening.t50_predicted, 0) << "it liquefies";
 }
 
 // A randomly rolling container (linear oscillator driven by noise) for the forecast tests.

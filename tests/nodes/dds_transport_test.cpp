@@ -91,14 +91,7 @@ TEST(DdsConverter, CargoStateEnsembleFieldsLandWhereTheirNamesSay) {
   EXPECT_EQ(w.ensemble_members(), s.ensemble_members);
   EXPECT_EQ(w.cargo_moment(), s.cargo_moment_nm);  // the mean is not one of the percentiles
   const msg::CargoState back = tr::DdsConverter::fromMessage(w);
-  EXPECT_EQ(back.liquefied_fraction_p10, s.liquefied_fraction_p10);
-  EXPECT_EQ(back.liquefied_fraction_p50, s.liquefied_fraction_p50);
-  EXPECT_EQ(back.liquefied_fraction_p90, s.liquefied_fraction_p90);
-  EXPECT_EQ(back.cargo_moment_nm_p10, s.cargo_moment_nm_p10);
-  EXPECT_EQ(back.cargo_moment_nm_p50, s.cargo_moment_nm_p50);
-  EXPECT_EQ(back.cargo_moment_nm_p90, s.cargo_moment_nm_p90);
-  EXPECT_EQ(back.saturation_spread, s.saturation_spread);
-  EXPECT_EQ(back.ensemble_members, s.ensemble_members);
+  EXPECT_TRUE(back == s) << "every field comes back";
 }
 
 TEST(DdsConverter, RefusesWhatDdsCannotCarry) {

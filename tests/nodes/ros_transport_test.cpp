@@ -103,24 +103,9 @@ TEST(RosConverter, FieldsLandWhereTheirNamesSay) {
 TEST(RosConverter, CargoStateEnsembleFieldsLandWhereTheirNamesSay) {
   const auto s = sample<msg::CargoState>(2);
   const auto w = tr::RosConverter::toMessage(s);
-  EXPECT_EQ(w.liquefied_fraction_p10, s.liquefied_fraction_p10);
-  EXPECT_EQ(w.liquefied_fraction_p50, s.liquefied_fraction_p50);
-  EXPECT_EQ(w.liquefied_fraction_p90, s.liquefied_fraction_p90);
-  EXPECT_EQ(w.cargo_moment_p10, s.cargo_moment_nm_p10);
-  EXPECT_EQ(w.cargo_moment_p50, s.cargo_moment_nm_p50);
-  EXPECT_EQ(w.cargo_moment_p90, s.cargo_moment_nm_p90);
-  EXPECT_EQ(w.saturation_spread, s.saturation_spread);
-  EXPECT_EQ(w.ensemble_members, s.ensemble_members);
-  EXPECT_EQ(w.cargo_moment, s.cargo_moment_nm);  // the mean is not one of the percentiles
+  ts::expect_ensemble_fields_on_wire(w, s);
   const msg::CargoState back = tr::RosConverter::fromMessage(w);
-  EXPECT_EQ(back.liquefied_fraction_p10, s.liquefied_fraction_p10);
-  EXPECT_EQ(back.liquefied_fraction_p50, s.liquefied_fraction_p50);
-  EXPECT_EQ(back.liquefied_fraction_p90, s.liquefied_fraction_p90);
-  EXPECT_EQ(back.cargo_moment_nm_p10, s.cargo_moment_nm_p10);
-  EXPECT_EQ(back.cargo_moment_nm_p50, s.cargo_moment_nm_p50);
-  EXPECT_EQ(back.cargo_moment_nm_p90, s.cargo_moment_nm_p90);
-  EXPECT_EQ(back.saturation_spread, s.saturation_spread);
-  EXPECT_EQ(back.ensemble_members, s.ensemble_members);
+  EXPECT_TRUE(back == s) << "every field comes back";
 }
 
 TEST(RosConverter, RefusesWhatRosCannotCarry) {

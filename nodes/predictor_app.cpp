@@ -600,6 +600,11 @@ void PredictorApp::publish_diagnostics(double t_now) {
   kv("measured_list_deg", h.measured_list.valid ? fmt(h.measured_list.list / kDegree) : "unknown");
   kv("measured_list_window_s", fmt(h.measured_list.window));
   kv("list_innovation_deg", h.measured_list.valid ? fmt(h.list_innovation / kDegree) : "unknown");
+  for (const predictor::HoldNowcast& n : predictor_.nowcast()) {
+    const std::string k = std::to_string(n.hold);
+    kv("nowcast_members_" + k, std::to_string(n.members));
+    kv("saturation_spread_" + k, fmt(n.saturation_spread));
+  }
   kv("roll_model_valid", h.roll_model_valid ? "true" : "false");
   kv("roll_natural_frequency_rad_s", fmt(h.natural_frequency));
   kv("roll_damping_ratio", fmt(h.damping_ratio));

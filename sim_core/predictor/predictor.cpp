@@ -697,7 +697,7 @@ void Predictor::assess(double t) {
       alerts_.update(rule_sensor_lost_[r], t, silent, kInf, g.lost(t) ? "no valid reading" : "");
       const SensorCheck& check = holds_[i].check;
       alerts_.update(rule_sensor_suspect_[r], t, check.suspect(s) ? 1.0 : 0.0, kInf,
-                     check.reason(s, sensor_names(i)));
+                     check.suspect(s) ? check.reason(s, sensor_names(i)) : std::string());
     }
   }
   alerts_.tick(t);

@@ -2,6 +2,7 @@
 // IMU conversion, bad input flagged without a crash, and acknowledgements.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -117,6 +118,36 @@ TEST(PredictorApp, PublishedStatesCarryTheNowcastEnsemble) {
       EXPECT_EQ(s.saturation_spread, 0.0);
     }
   }
+}
+
+// With an ensemble nowcast the states carry its members and their spread, and /diagnostics says
+// how many members each hold's nowcast has.
+TEST(PredictorApp, AnEnsembleNowcastPublishesItsMembersAndSpread) {
+  const holdwatch::scene::Scene s = holdwatch::scene::load_scene(
+      kScene, {holdwatch::scene::parse_override("predictor.ensemble.members=4")});
+  hn::VoyageConfig c;
+  c.duration_s = 10;
+  const hn::VoyageResult r = hn::run_voyage(s, c);
+  ASSERT_EQ(r.states.size(), 1u);
+  ASSERT_FALSE(r.states[0].empty());
+  double largest_spread = 0;
+  for (const msg::CargoState& state : r.states[0]) {
+    EXPECT_EQ(state.ensemble_members, 4);
+    EXPECT_LE(state.liquefied_fraction_p10, state.liquefied_fraction_p90);
+    EXPECT_LE(state.cargo_moment_nm_p10, state.cargo_moment_nm_p90);
+    largest_spread = std::max(largest_spread, state.saturation_spread);
+  }
+  EXPECT_GT(largest_spread, 0.0) << "the members draw their moisture";
+  bool members_shown = false;
+  for (const auto& status : r.last_predictor_diagnostics.status) {
+    for (const auto& kv : status.values) {
+      if (kv.key.rfind("nowcast_members_", 0) == 0) {
+        EXPECT_EQ(kv.value, "4");
+        members_shown = true;
+      }
+    }
+  }
+  EXPECT_TRUE(members_shown);
 }
 
 TEST(PredictorApp, BadInputIsCountedNotFatal) {

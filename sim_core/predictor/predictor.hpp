@@ -108,8 +108,8 @@ struct EnsembleDef {
   double moisture_sd = 0.01;
   /// Standard deviation of ln(hardening scale) of each member [-]: how far the coarse bed's
   /// compaction rate may be from the full bed's; analysed from the excess pore pressure. 0 by
-  /// default: at 0.69 the gate's calibration voyages' nowcast error grew from 0.083 to 0.21
-  /// (unanalysed), and the analysed V4 twin liquefied 6 s late (predictor_test.cpp).
+  /// default: at 0.69 the analysed V4 twin liquefied 3 s later than without it and its error
+  /// was the blind model's (predictor_test.cpp).
   double hardening_log_sd = 0;
   double analysis_interval = 10;  ///< time between analyses [s]
   /// Standard deviation of a reading's suction minus a member's at the sensor [Pa]: the

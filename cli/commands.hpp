@@ -12,5 +12,6 @@ using Args = std::vector<std::string>;
 int run_command(const Args& args);
 int validate_command(const Args& args);
 int voyage_command(const Args& args);
+int calibrate_command(const Args& args);
 
 }  // namespace holdwatch::cli

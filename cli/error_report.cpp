@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "analysis/coarse_graining.hpp"
 #include "cli/plot.hpp"
 #include "cli/stability_sweep.hpp"
 #include "nodes/member_threads.hpp"
@@ -24,30 +25,6 @@
 namespace holdwatch::cli {
 namespace {
 
-struct RollRecord {
-  std::vector<double> t, roll;
-};
-
-// The S1 ship rolling in its sea with the cargo rigid: hull model only, fine step.
-RollRecord ship_roll(const scene::Scene& s, double duration, double h = 0.02) {
-  const scene::HullComponent& hull = *s.hull;
-  const waves::WaveField field = coupled::make_wave_field(*s.waves);
-  const waves::BeamSeaRollExcitation excitation(field, hull.ship.coefficients.displacement,
-                                                hull.ship.gz.gm(),
-                                                hull.ship.wave_slope_coefficient);
-  const hull::RollModel model(hull.ship.coefficients, hull.ship.gz);
-  hull::RollState st = model.initial_state(0.0, 0.0, 0.0, excitation.moment(0.0), 0.0);
-  RollRecord r;
-  r.t.push_back(0);
-  r.roll.push_back(0);
-  while (st.time < duration + 1) {
-    model.step(st, h, &excitation, 0.0);
-    r.t.push_back(st.time);
-    r.roll.push_back(st.roll);
-  }
-  return r;
-}
-
 double crossing_time(const std::vector<double>& v, double step, double level) {
   for (std::size_t k = 0; k < v.size(); ++k) {
     if (v[k] >= level) return static_cast<double>(k) * step;
@@ -57,90 +34,68 @@ double crossing_time(const std::vector<double>& v, double step, double level) {
 
 }  // namespace
 
-std::vector<FidelityLevel> standard_ladder() {
-  return {
-      {"reference_512", 512, 0.0, 1, 3, false},
-      {"full_256", 256, 0.0, 1, 3, false},
-      {"reduced_128", 128, 0.7, 5, 3, false},
-      {"reduced_64_auto_dt", 64, 0.0, 5, 3, false},
-      {"reduced_64", 64, 0.7, 5, 3, true},
-      {"reduced_64_interval_20", 64, 0.7, 20, 3, false},
-      {"reduced_32", 32, 0.7, 5, 3, false},
-      {"reduced_16", 16, 0.7, 5, 3, false},
-      {"reduced_64_one_seed", 64, 0.7, 5, 1, false},
+std::vector<FidelityLevel> standard_ladder(const std::string& coarse_graining_rule) {
+  std::vector<FidelityLevel> ladder{
+      {"reference_512", 512, 0.0, 1, 3, false, {}},
+      {"full_256", 256, 0.0, 1, 3, false, {}},
+      {"reduced_128", 128, 0.7, 5, 3, false, {}},
+      {"reduced_64_auto_dt", 64, 0.0, 5, 3, false, {}},
+      {"reduced_64", 64, 0.7, 5, 3, true, {}},
+      {"reduced_64_interval_20", 64, 0.7, 20, 3, false, {}},
+      {"reduced_32", 32, 0.7, 5, 3, false, {}},
+      {"reduced_16", 16, 0.7, 5, 3, false, {}},
+      {"reduced_64_one_seed", 64, 0.7, 5, 1, false, {}},
   };
+  if (coarse_graining_rule.empty()) return ladder;
+  // The calibrated levels beside the uncalibrated ones: the rule's scales at each level's ratio
+  // to the simulator's 256 disks (the rule is fitted against them).
+  for (const int count : {64, 32}) {
+    const std::optional<scene::CoarseGrainingScales> scales =
+        scene::coarse_graining_scales(coarse_graining_rule, std::sqrt(256.0 / count));
+    if (!scales) continue;
+    ladder.push_back(
+        {"reduced_" + std::to_string(count) + "_calibrated", count, 0.7, 5, 3, false, *scales});
+  }
+  return ladder;
 }
 
 std::vector<FidelityResult> error_report(const ErrorReportOptions& o) {
   const scene::Scene s = scene::load_scene(o.scenes_dir + "/s1_supramax_liquefaction.yaml");
-  const RollRecord roll = ship_roll(s, o.duration);
+  const analysis::RollRecord roll = analysis::rigid_cargo_roll(s, o.duration);
   const coupled::HoldDef& hold = s.hull->holds[2];
-  dem::CargoSceneDef base = hold.cargo;
-  base.motion = {};
-  base.motion.series.time = roll.t;
-  base.motion.series.roll = roll.roll;
-  base.motion.series.sway.assign(roll.t.size(), 0.0);
-  base.motion.series.heave.assign(roll.t.size(), 0.0);
+  const dem::CargoSceneDef& base = hold.cargo;
   const double length = hold.length * hold.count;
   const double displacement = s.hull->ship.coefficients.displacement;
-  const std::vector<FidelityLevel> levels = o.levels.empty() ? standard_ladder() : o.levels;
+  const std::vector<FidelityLevel> levels =
+      o.levels.empty() ? standard_ladder(o.coarse_graining_rule) : o.levels;
   const int samples = static_cast<int>(std::floor(o.duration / o.output_step)) + 1;
 
   std::vector<FidelityResult> results;
   for (const FidelityLevel& level : levels) {
     FidelityResult r;
     r.level = level;
-    r.mean_liquefied.assign(static_cast<std::size_t>(samples), 0.0);
-    std::vector<double> moments;
-    double dy_sum = 0, dz_sum = 0, mass = 0;
-    for (int seed = 0; seed < level.seeds; ++seed) {
-      dem::CargoSceneDef scene = base;
-      const double scale = std::sqrt(static_cast<double>(base.particles.count) / level.particles);
-      scene.particles.count = level.particles;
-      scene.particles.radius_min *= scale;
-      scene.particles.radius_max *= scale;
-      scene.fill.seed = 1000 + static_cast<std::uint64_t>(seed);
-      const dem::TimeStepLimits lim = dem::time_step_limits(
-          scene.contact, scene.particles, scene.thickness, scene.time.auto_dt_fraction);
-      scene.time.dt = level.dt_of_limit > 0 ? level.dt_of_limit * lim.stable_limit : lim.automatic;
-      liquefaction::CargoLiquefactionDef liq = *s.liquefaction;
-      liq.update_interval_steps = level.liquefaction_interval;
-      dem::CargoModel model(scene);
-      liquefaction::attach_liquefaction(model, liq);
-      const Vec2 cog0 = model.observe().centre_of_gravity;
-      const long per_output = std::lround(o.output_step / model.dt());
-      const auto t0 = std::chrono::steady_clock::now();
-      for (int k = 0; k < samples; ++k) {
-        if (k > 0) {
-          model.reset_wall_load();
-          model.advance(per_output);
-        }
-        const dem::CargoObservables obs = model.observe();
-        r.mean_liquefied[static_cast<std::size_t>(k)] +=
-            liquefaction::liquefaction_of(model)->summary().liquefied_fraction / level.seeds;
-        if (k > 0) moments.push_back(obs.wall_moment * length / scene.thickness);
-      }
-      r.wall_seconds +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
-          level.seeds;
-      const dem::CargoObservables last = model.observe();
-      const double m = model.total_mass() * length / scene.thickness;
-      dy_sum += m * (last.centre_of_gravity.y - cog0.y);
-      dz_sum += m * (last.centre_of_gravity.z - cog0.z);
-      mass += m;
-      r.dt = model.dt();
-    }
-    double sum = 0, sum2 = 0;
-    for (double m : moments) {
-      sum += m;
-      sum2 += m * m;
-    }
-    r.moment_mean = sum / static_cast<double>(std::max<std::size_t>(1, moments.size()));
-    r.moment_rms = std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(1, moments.size())));
-    const stability::HeelingArm arm =
-        stability::HeelingArm::from_cargo_shift(mass / level.seeds, dy_sum / mass, dz_sum / mass,
-                                                displacement)
-            .toward_positive();
+    dem::CargoSceneDef bed = base;
+    const double scale = std::sqrt(static_cast<double>(base.particles.count) / level.particles);
+    bed.particles.count = level.particles;
+    bed.particles.radius_min *= scale;
+    bed.particles.radius_max *= scale;
+    const dem::TimeStepLimits lim =
+        dem::time_step_limits(bed.contact, bed.particles, bed.thickness, bed.time.auto_dt_fraction);
+    bed.time.dt = level.dt_of_limit > 0 ? level.dt_of_limit * lim.stable_limit : lim.automatic;
+    liquefaction::CargoLiquefactionDef liq = *s.liquefaction;
+    liq.update_interval_steps = level.liquefaction_interval;
+    liq.ubcsand.k_g_p *= level.scales.hardening;
+    liq.contact_friction_scale = level.scales.friction;
+    const analysis::BedRun run =
+        analysis::run_bed(bed, liq, roll, o.duration, o.output_step, level.seeds, length);
+    r.mean_liquefied = run.liquefied;
+    r.wall_seconds = run.wall_seconds;
+    r.dt = run.dt;
+    r.moment_mean = run.moment_mean;
+    r.moment_rms = run.moment_rms;
+    const stability::HeelingArm arm = stability::HeelingArm::from_cargo_shift(
+                                          run.mass, run.cog_shift_y, run.cog_shift_z, displacement)
+                                          .toward_positive();
     r.heel = stability::static_heel_angle(s.hull->ship.gz, arm).angle;
     r.real_time_factor = o.duration / std::max(r.wall_seconds, 1e-9);
     r.t50 = crossing_time(r.mean_liquefied, o.output_step, 0.5);
@@ -197,6 +152,8 @@ namespace {
 int error_command(const std::vector<std::string>& args) {
   ErrorReportOptions o;
   o.scenes_dir = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes";
+  o.coarse_graining_rule =
+      std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/coarse_graining.yaml";
   std::string out = "reports/error";
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--duration" && i + 1 < args.size())
@@ -274,16 +231,16 @@ int forecast_command(const std::vector<std::string>& args) {
   const scene::Scene s = scene::load_scene(file);
   predictor::Predictor p(*s.predictor);
   // Feed the ship's roll (hull model, rigid cargo) at 50 Hz as IMU samples.
-  const RollRecord roll = ship_roll(s, history);
+  const analysis::RollRecord roll = analysis::rigid_cargo_roll(s, history);
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   long fed = 0;
-  for (std::size_t k = 1; k < roll.t.size(); ++k) {
+  for (std::size_t k = 1; k < roll.time.size(); ++k) {
     predictor::ImuInput in;
-    in.stamp = roll.t[k];
+    in.stamp = roll.time[k];
     in.frame_id = "imu_link";
     in.roll = roll.roll[k];
-    in.roll_rate = (roll.roll[k] - roll.roll[k - 1]) / (roll.t[k] - roll.t[k - 1]);
+    in.roll_rate = (roll.roll[k] - roll.roll[k - 1]) / (roll.time[k] - roll.time[k - 1]);
     in.accel_y = 9.81 * std::sin(in.roll);
     in.accel_z = 9.81 * std::cos(in.roll);
     p.on_imu(in, in.stamp);
@@ -348,7 +305,7 @@ int budget_command(const std::vector<std::string>& args) {
   const std::string file =
       std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes/s1_supramax_liquefaction.yaml";
   const scene::Scene s = scene::load_scene(file);
-  const RollRecord roll = ship_roll(s, duration, 0.01);
+  const analysis::RollRecord roll = analysis::rigid_cargo_roll(s, duration, 0.01);
   std::printf(
       "S1: %zu monitored holds, %.0f s, IMU 100 Hz, readings 2 Hz, forecasts of %d members "
       "every %.0f s on %d threads\n",
@@ -365,13 +322,13 @@ int budget_command(const std::vector<std::string>& args) {
     const predictor::MemberExecutor executor = nodes::member_threads(def.forecast.threads);
     int forecasts = 0;
     double next_reading = 0.5, next_assessment = 1;
-    for (std::size_t k = 1; k < roll.t.size() && roll.t[k] <= duration; ++k) {
-      const double t = roll.t[k];
+    for (std::size_t k = 1; k < roll.time.size() && roll.time[k] <= duration; ++k) {
+      const double t = roll.time[k];
       predictor::ImuInput in;
       in.stamp = t;
       in.frame_id = "imu_link";
       in.roll = roll.roll[k];
-      in.roll_rate = (roll.roll[k] - roll.roll[k - 1]) / (t - roll.t[k - 1]);
+      in.roll_rate = (roll.roll[k] - roll.roll[k - 1]) / (t - roll.time[k - 1]);
       in.accel_y = 9.81 * std::sin(in.roll);
       in.accel_z = 9.81 * std::cos(in.roll);
       p.on_imu(in, t);

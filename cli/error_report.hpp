@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "scene/scene.hpp"
+
 namespace holdwatch::cli {
 
 struct FidelityLevel {
@@ -24,7 +26,8 @@ struct FidelityLevel {
   double dt_of_limit = 0;  ///< step as a share of the stable limit; 0 = the automatic t_c/10 [-]
   int liquefaction_interval = 5;
   int seeds = 3;
-  bool is_default = false;  ///< the predictor's default level
+  bool is_default = false;             ///< the predictor's default level
+  scene::CoarseGrainingScales scales;  ///< the reduced bed's calibrated scales (1: none)
 };
 
 struct FidelityResult {
@@ -48,9 +51,12 @@ struct ErrorReportOptions {
   double duration = 240;              ///< simulated seconds per run
   double output_step = 1.0;           ///< [s]
   std::vector<FidelityLevel> levels;  ///< empty = the standard ladder; the first is the reference
+  std::string coarse_graining_rule;   ///< the standard ladder's calibrated levels (empty: none)
 };
 
-std::vector<FidelityLevel> standard_ladder();
+/// The levels `bench error` compares; with a coarse-graining rule, its calibrated 64- and 32-disk
+/// levels beside the uncalibrated ones.
+std::vector<FidelityLevel> standard_ladder(const std::string& coarse_graining_rule = "");
 std::vector<FidelityResult> error_report(const ErrorReportOptions& options);
 /// Marks the levels no other level beats on both wall time and combined error.
 void mark_pareto(std::vector<FidelityResult>& results);

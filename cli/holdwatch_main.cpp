@@ -36,6 +36,11 @@ void usage(std::ostream& out) {
          "  sweep run|slurm|task|report|resume|list ...             a voyage matrix locally or as "
          "a Slurm\n"
          "        job array, scored on held-out seeds (holdwatch sweep --help; docs/sweep.md)\n"
+         "  calibrate [--counts 32,64] [--out FILE] [--help]          fit the predictor's coarse "
+         "graining\n"
+         "        (hardening scale per particle count) against the full bed on calibration sea "
+         "seeds,\n"
+         "        scored on drawn verification seeds (launch_configs/coarse_graining.yaml)\n"
          "  bench error [--duration S] [--out DIR]                  error against run time, every "
          "fidelity level\n"
          "  bench forecast [--history S]                            nowcast and forecast speed on "
@@ -88,6 +93,7 @@ int main(int argc, char** argv) {
   }
   if (command == "bench") return holdwatch::cli::bench_command(args);
   if (command == "voyage") return holdwatch::cli::voyage_command(args);
+  if (command == "calibrate") return holdwatch::cli::calibrate_command(args);
   std::cerr << "holdwatch: unknown command '" << command << "'\n";
   usage(std::cerr);
   return 1;

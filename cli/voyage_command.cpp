@@ -147,9 +147,9 @@ int voyage_command(const Args& all_args) {
       ErrorReportOptions o;
       o.scenes_dir = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes";
       o.duration = 90;
-      o.levels = {{"full_256", 256, 0.0, 1, 1, false},
-                  {"reduced_64 (default)", 64, 0.7, 5, 1, true},
-                  {"reduced_32", 32, 0.7, 5, 1, false}};
+      o.levels = {{"full_256", 256, 0.0, 1, 1, false, {}},
+                  {"reduced_64 (default)", 64, 0.7, 5, 1, true, {}},
+                  {"reduced_32", 32, 0.7, 5, 1, false, {}}};
       std::printf(
           "error against run time (quick: 90 s of S1 hold 3, one seed; `holdwatch bench error` for "
           "the full ladder):\n");

@@ -7,14 +7,92 @@
 // intensive liquefaction parameter; only the particle count falls, and the radius grows as
 // r_reduced = r sqrt(count / count_reduced) so that the mass is kept. The contact duration and the
 // stable step grow with sqrt(mass) ~ r, which is where the speed comes from; the error this costs
-// is what `holdwatch bench error` reports.
+// is what `holdwatch bench error` reports. Two calibrated scales correct what coarse graining
+// changes: K_G^p (the compaction rate) and the contact friction (the bed's shift); a scene gives
+// them itself or names the rule `holdwatch calibrate` wrote (`coarse_graining: FILE`, relative to
+// the scene), which gives them at the hold's radius ratio r_reduced / r.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "scene/scene.hpp"
 #include "scene/yaml_reader.hpp"
 #include "sim_core/common/constants.hpp"
+#include "sim_core/common/format.hpp"
+#include "sim_core/liquefaction/friction_laws.hpp"
 
 namespace holdwatch::scene {
+namespace {
+
+struct CoarseGrainingLevel {
+  double radius_ratio = 1;
+  CoarseGrainingScales scales;
+};
+
+// The levels of a rule file (analysis/coarse_graining.hpp writes it), in increasing ratio.
+std::vector<CoarseGrainingLevel> read_coarse_graining_rule(const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw SceneError(file, "", "cannot open the coarse-graining rule");
+  } catch (const YAML::Exception& e) {
+    throw SceneError(file, "",
+                     "not valid YAML (line " + std::to_string(e.mark.line + 1) + "): " + e.msg);
+  }
+  if (!root.IsMap()) throw SceneError(file, "", "a coarse-graining rule must be a YAML mapping");
+  YamlReader r(root, file, "", nullptr);
+  for (const char* k : {"reference", "conditions", "calibration_seeds", "verification_seeds"}) {
+    r.raw(k);  // what the rule was fitted on: read by people, not by the loader
+  }
+  std::vector<CoarseGrainingLevel> levels;
+  for (YamlReader lr : r.map_list("levels")) {
+    CoarseGrainingLevel l;
+    l.radius_ratio = lr.required_number("radius_ratio", Range::closed(1.0, 1000.0));
+    lr.integer("particle_count", 0, 1, 100000);
+    l.scales.hardening = lr.required_number("hardening_scale", Range::positive());
+    l.scales.friction = lr.number("friction_scale", 1.0, Range::positive());
+    for (const char* k : {"calibration_uncalibrated", "calibration_calibrated",
+                          "verification_uncalibrated", "verification_calibrated"}) {
+      lr.raw(k);
+    }
+    lr.finish();
+    levels.push_back(l);
+  }
+  r.finish();
+  if (levels.empty()) r.fail("levels", "is required: at least one fitted level");
+  std::sort(levels.begin(), levels.end(),
+            [](const auto& a, const auto& b) { return a.radius_ratio < b.radius_ratio; });
+  for (std::size_t i = 1; i < levels.size(); ++i) {
+    if (levels[i].radius_ratio == levels[i - 1].radius_ratio)
+      r.fail("levels", "lists the radius ratio " + fmt(levels[i].radius_ratio) + " twice");
+  }
+  return levels;
+}
+
+}  // namespace
+
+std::optional<CoarseGrainingScales> coarse_graining_scales(const std::string& rule_file,
+                                                           double ratio) {
+  const std::vector<CoarseGrainingLevel> levels = read_coarse_graining_rule(rule_file);
+  constexpr double kTolerance = 1e-5;  // a ratio written to 6 significant digits
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    const CoarseGrainingLevel& b = levels[i];
+    if (std::abs(ratio / b.radius_ratio - 1) <= kTolerance) return b.scales;
+    if (i == 0 || ratio > b.radius_ratio) continue;
+    const CoarseGrainingLevel& a = levels[i - 1];
+    if (ratio < a.radius_ratio) return std::nullopt;
+    const double w = std::log(ratio / a.radius_ratio) / std::log(b.radius_ratio / a.radius_ratio);
+    const auto between = [w](double x, double y) {
+      return std::exp((1 - w) * std::log(x) + w * std::log(y));
+    };
+    return CoarseGrainingScales{between(a.scales.hardening, b.scales.hardening),
+                                between(a.scales.friction, b.scales.friction)};
+  }
+  return std::nullopt;
+}
 
 void read_predictor(YamlReader& root, Scene& scene) {
   if (!root.has("predictor")) return;
@@ -42,7 +120,22 @@ void read_predictor(YamlReader& root, Scene& scene) {
   const int interval = static_cast<int>(mr.integer("liquefaction_interval_steps", 5, 1, 1000));
   const auto dt = mr.optional_number("dt_s", Range::positive());
   const double dt_of_limit = mr.number("dt_of_stable_limit", 0.7, Range::open_closed(0.0, 1.0));
-  const double hardening_scale = mr.number("hardening_scale", 1.0, Range::positive());
+  const std::optional<double> hardening_scale =
+      mr.optional_number("hardening_scale", Range::positive());
+  const std::optional<double> friction_scale =
+      mr.optional_number("friction_scale", Range::positive());
+  const std::string rule_name = mr.text("coarse_graining", "");
+  std::string rule_file;
+  if (!rule_name.empty()) {
+    if (hardening_scale || friction_scale) {
+      mr.fail("coarse_graining",
+              "names a rule, and the scales are given as well: give the rule or the scales");
+    }
+    const std::filesystem::path named(rule_name);
+    rule_file = named.is_absolute()
+                    ? rule_name
+                    : (std::filesystem::path(r.file()).parent_path() / named).string();
+  }
   mr.finish();
 
   std::vector<predictor::SensorPlacement> placements;
@@ -75,11 +168,33 @@ void read_predictor(YamlReader& root, Scene& scene) {
         h.model.contact, h.model.particles, h.model.thickness, h.model.time.auto_dt_fraction);
     // Default step: a share of the stable limit (the error report measures what it costs).
     h.model.time.dt = dt ? *dt : dt_of_limit * lim0.stable_limit;
+    CoarseGrainingScales scales{hardening_scale.value_or(1.0), friction_scale.value_or(1.0)};
+    if (!rule_file.empty()) {
+      const std::optional<CoarseGrainingScales> at = coarse_graining_scales(rule_file, scale);
+      if (!at) {
+        mr.fail("coarse_graining",
+                "hold " + std::to_string(k) + "'s reduced bed has the radius ratio " + fmt(scale) +
+                    " (" + std::to_string(count) + " of " +
+                    std::to_string(hd.cargo.particles.count) + " disks), outside the ratios" +
+                    " fitted in " + rule_file + ": run holdwatch calibrate --counts " +
+                    std::to_string(count));
+      }
+      scales = *at;
+    }
     h.with_liquefaction = scene.liquefaction.has_value();
     if (h.with_liquefaction) {
       h.liquefaction = *scene.liquefaction;
       h.liquefaction.update_interval_steps = interval;
-      h.liquefaction.ubcsand.k_g_p *= hardening_scale;
+      h.liquefaction.ubcsand.k_g_p *= scales.hardening;
+      h.liquefaction.contact_friction_scale = scales.friction;
+    } else if (scales.friction != 1.0) {
+      for (dem::LayerDef& l : h.model.layers) {
+        l.friction = scales.friction *
+                     l.friction.value_or(liquefaction::friction_from_moisture(l.moisture_content));
+        l.rolling_friction =
+            scales.friction * l.rolling_friction.value_or(
+                                  liquefaction::rolling_friction_from_moisture(l.moisture_content));
+      }
     }
     h.hold_length = hd.length * hd.count;
     for (std::size_t i = 0; i < placements.size(); ++i) {

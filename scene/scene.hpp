@@ -96,4 +96,18 @@ std::string scene_text(const std::string& path, const std::vector<Override>& ove
 Scene load_scene_text(const std::string& yaml, const std::string& file,
                       const std::vector<Override>& overrides = {});
 
+/// The two calibrated scales of a coarse-grained bed (analysis/coarse_graining.hpp): 1 is the
+/// simulator's own value.
+struct CoarseGrainingScales {
+  double hardening = 1;  ///< multiplies K_G^p [-]
+  double friction = 1;   ///< multiplies the contact friction laws [-]
+};
+
+/// The scales a bed of disks `radius_ratio` times the full bed's takes from a coarse-graining rule
+/// file: a fitted level's, or between two fitted ones linear in ln(scale) against ln(ratio).
+/// Empty when the ratio lies outside the fitted levels (a rule is not extrapolated). Throws
+/// SceneError naming the file and the key for an unreadable or invalid rule.
+std::optional<CoarseGrainingScales> coarse_graining_scales(const std::string& rule_file,
+                                                           double radius_ratio);
+
 }  // namespace holdwatch::scene

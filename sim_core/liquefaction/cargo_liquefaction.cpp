@@ -253,6 +253,8 @@ void validate(const CargoLiquefactionDef& d) {
           "liquefaction.stress_filter_time must be finite and >= 0 [s]");
   require(std::isfinite(d.radius_tolerance) && d.radius_tolerance > 0 && d.radius_tolerance < 0.1,
           "liquefaction.radius_tolerance must be in (0, 0.1)");
+  require(std::isfinite(d.contact_friction_scale) && d.contact_friction_scale > 0,
+          "liquefaction: the contact friction scale must be finite and > 0");
 }
 
 double initial_saturation(const CargoLiquefactionDef& def, double moisture_content) {
@@ -296,8 +298,8 @@ CargoLiquefaction::CargoLiquefaction(const CargoLiquefactionDef& def, const dem:
   void_ratio_low_.resize(n);
   void_ratio_high_.resize(n);
   friction_saturation_.assign(n, 0.0);
-  friction_scale_.assign(n, 1.0);
-  rolling_friction_scale_.assign(n, 1.0);
+  friction_scale_.assign(n, def_.contact_friction_scale);
+  rolling_friction_scale_.assign(n, def_.contact_friction_scale);
   mass_.assign(p.mass.begin(), p.mass.end());
   const double e0 = void_ratio_from_porosity(def_.initial_porosity);
   void_ratio0_.assign(n, e0);
@@ -320,9 +322,12 @@ CargoLiquefaction::CargoLiquefaction(const CargoLiquefactionDef& def, const dem:
     const std::vector<std::size_t>& layer_of = model.particle_layer();
     if (!layer_of.empty()) {
       const dem::LayerDef& l = layers[layer_of[i]];
-      if (l.friction) friction_scale_[i] = *l.friction / friction_from_saturation(s);
+      if (l.friction)
+        friction_scale_[i] =
+            def_.contact_friction_scale * *l.friction / friction_from_saturation(s);
       if (l.rolling_friction)
-        rolling_friction_scale_[i] = *l.rolling_friction / rolling_friction_from_saturation(s);
+        rolling_friction_scale_[i] =
+            def_.contact_friction_scale * *l.rolling_friction / rolling_friction_from_saturation(s);
     }
     if (s >= def_.ubcsand.s_sat) {
       liquefied_[i] = 1;

@@ -58,9 +58,10 @@
 //     so that ratio is carried over; the contact keeps its given friction at S0 (no jump at
 //     the first update) and loses the same share of it by S_sat as the fit does. A layer
 //     whose value equals the law at S0 (V4: μ 0.8, μ_r 0.6 at S0 0.5) has the factor 1
-//     exactly, so nothing changes for it. The radius
-//     follows the volume, r = r0 sqrt((1 + e)/(1 + e0)), at most 1.1 radius_max (the neighbour
-//     grid's headroom), with the disk's inverse inertia 2/(m r²) (mass is kept: water and
+//     exactly, so nothing changes for it. A coarse-grained bed multiplies both laws by its
+//     calibrated contact_friction_scale (analysis/coarse_graining.hpp); the cargo itself uses 1.
+//     The radius follows the volume, r = r0 sqrt((1 + e)/(1 + e0)), at most 1.1 radius_max (the
+//     neighbour grid's headroom), with the disk's inverse inertia 2/(m r²) (mass is kept: water and
 //     solids stay). Radii are written, and radii_adjusted() called (the DEM rebuilds its lists
 //     only once growth plus motion use up half the skin), only when some particle's target
 //     radius has moved by more than radius_tolerance r0 from the radius the DEM has: tested as
@@ -105,6 +106,10 @@ struct CargoLiquefactionDef {
   int update_interval_steps = 10;    ///< k: the update runs every k DEM steps [-]
   double stress_filter_time = 0.05;  ///< τ_f of the stress low-pass filter [s]; 0 = off
   double radius_tolerance = 1e-3;    ///< relative radius change that triggers a radius update [-]
+  /// Multiplies the friction and rolling friction the saturation laws give every particle [-]:
+  /// 1 for the cargo itself; a coarse-grained bed's calibrated value otherwise
+  /// (predictor.model.friction_scale, analysis/coarse_graining.hpp).
+  double contact_friction_scale = 1.0;
   /// The tracked particle is the one nearest this point (hold frame) after settling [m];
   /// unset: nearest the cargo's centre of gravity.
   std::optional<Vec2> tracked_point;

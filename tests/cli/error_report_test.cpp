@@ -24,7 +24,7 @@ TEST(ErrorReport, ShortLadderRunsAndTheReferenceHasNoError) {
   ErrorReportOptions o;
   o.scenes_dir = std::string(HOLDWATCH_SOURCE_DIR) + "/launch_configs/scenes";
   o.duration = 20;
-  o.levels = {{"reference_64", 64, 0.0, 1, 1, false}, {"reduced_16", 16, 0.7, 5, 1, true}};
+  o.levels = {{"reference_64", 64, 0.0, 1, 1, false, {}}, {"reduced_16", 16, 0.7, 5, 1, true, {}}};
   const std::vector<FidelityResult> r = error_report(o);
   ASSERT_EQ(r.size(), 2u);
   EXPECT_EQ(r[0].liquefied_rms_error, 0.0);

@@ -1,7 +1,9 @@
 // Scene files: every shipped scene loads; every kind of bad file gets its own clear message
 // naming the file, the key path and the reason.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -329,17 +331,77 @@ TEST(PredictorSchema, EnsembleKeysAreReadAndAnEmptyEnsembleIsRefused) {
   }
 }
 
+// The coarse-graining rule a scene names gives its reduced beds the scales at their radius ratio:
+// a fitted ratio exactly, one between two fitted ones linear in ln(scale) against ln(ratio), a
+// name relative to the scene's folder. A ratio outside the fitted ones, a rule beside explicit
+// scales, a missing rule and a bad level are errors naming the file and the key.
+TEST(PredictorSchema, ACoarseGrainingRuleGivesTheScalesAtTheHoldsRadiusRatio) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("holdwatch_rule_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string rule = (dir / "rule.yaml").string();
+  std::ofstream(rule) << "reference: {scene: s1_supramax_liquefaction.yaml, hold: 3}\n"
+                         "levels:\n"
+                         "  - {radius_ratio: 2.0, particle_count: 64, hardening_scale: 1.5,\n"
+                         "     friction_scale: 4.0}\n"
+                         "  - {radius_ratio: 2.8284271247461903, particle_count: 32,\n"
+                         "     hardening_scale: 0.75, friction_scale: 2.0}\n";
+  const std::string s1 = kSourceDir + "/launch_configs/scenes/s1_supramax_heel.yaml";
+  const Scene plain = load_scene(s1);
+  const double k_g_p = plain.liquefaction->ubcsand.k_g_p;
+  ASSERT_EQ(plain.predictor->holds.front().liquefaction.contact_friction_scale, 1.0);
+  // 64 of 256 disks: the fitted ratio 2, named relative to the scene's folder.
+  const std::string text =
+      scene_text(s1, {parse_override("predictor.model.coarse_graining=rule.yaml")});
+  const Scene at64 = load_scene_text(text, (dir / "scene.yaml").string());
+  for (const predictor::MonitoredHoldDef& h : at64.predictor->holds) {
+    EXPECT_DOUBLE_EQ(h.liquefaction.ubcsand.k_g_p, 1.5 * k_g_p);
+    EXPECT_DOUBLE_EQ(h.liquefaction.contact_friction_scale, 4.0);
+  }
+  // 45 disks: ratio sqrt(256/45), between the two levels.
+  const Scene at45 = load_scene(s1, {parse_override("predictor.model.coarse_graining=" + rule),
+                                     parse_override("predictor.model.particle_count=45")});
+  const double w = std::log(std::sqrt(256.0 / 45) / 2) / std::log(std::sqrt(2.0));
+  EXPECT_NEAR(at45.predictor->holds.front().liquefaction.ubcsand.k_g_p,
+              k_g_p * std::exp((1 - w) * std::log(1.5) + w * std::log(0.75)), 1e-9 * k_g_p);
+  EXPECT_NEAR(at45.predictor->holds.front().liquefaction.contact_friction_scale,
+              std::exp((1 - w) * std::log(4.0) + w * std::log(2.0)), 1e-9);
+  const auto expect_error = [&](const std::vector<Override>& set, const std::string& file,
+                                const std::string& key, const std::string& words) {
+    try {
+      load_scene(s1, set);
+      ADD_FAILURE() << "expected an error about " << key;
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.file(), file) << e.what();
+      EXPECT_EQ(e.key_path(), key) << e.what();
+      EXPECT_NE(e.reason().find(words), std::string::npos) << e.what();
+    }
+  };
+  expect_error({parse_override("predictor.model.coarse_graining=" + rule),
+                parse_override("predictor.model.particle_count=128")},
+               s1, "predictor.model.coarse_graining", "outside the ratios");
+  expect_error({parse_override("predictor.model.coarse_graining=" + rule),
+                parse_override("predictor.model.hardening_scale=2")},
+               s1, "predictor.model.coarse_graining", "give the rule or the scales");
+  const std::string missing = (dir / "missing.yaml").string();
+  expect_error({parse_override("predictor.model.coarse_graining=" + missing)}, missing, "",
+               "cannot open");
+  const std::string bad = (dir / "bad.yaml").string();
+  std::ofstream(bad) << "levels:\n  - {radius_ratio: 2.0, hardening_scale: -1}\n";
+  expect_error({parse_override("predictor.model.coarse_graining=" + bad)}, bad,
+               "levels[0].hardening_scale", "");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace holdwatch::scene
 
 namespace holdwatch::scene {
 namespace {
 
-// A layer's explicit friction with liquefaction running is the friction at the layer's initial
-// saturation, and the saturation law is scaled to it (cargo_liquefaction.hpp, item 7); a layer
-// without one follows the law itself. Two layers, one of each, checked after the first updates.
-TEST(LiquefactionSchema, ExplicitLayerFrictionScalesTheSaturationLaw) {
-  const std::string yaml = R"(
+// Two layers: one with an explicit friction, one following the law (cargo_liquefaction.hpp,
+// item 7).
+constexpr const char* kTwoFrictionLayers = R"(
 name: scaled_friction
 hold: {shape: rectangle, width_m: 0.5, height_m: 0.5}
 cargo:
@@ -354,10 +416,17 @@ motion:
 time: {duration_s: 0.1}
 liquefaction: {initial_saturation: 0.75, update_interval_steps: 2}
 )";
-  const Scene s = load_scene_text(yaml, "scaled.yaml");
+
+// A layer's explicit friction with liquefaction running is the friction at the layer's initial
+// saturation, and the saturation law is scaled to it; the contact friction scale (a coarse bed's
+// calibration) multiplies both kinds. Checked after the first updates.
+void expect_layer_frictions(double contact_friction_scale) {
+  const Scene s = load_scene_text(kTwoFrictionLayers, "scaled.yaml");
   ASSERT_TRUE(s.cargo && s.liquefaction);
   dem::CargoModel model(*s.cargo);
-  liquefaction::attach_liquefaction(model, *s.liquefaction);
+  liquefaction::CargoLiquefactionDef def = *s.liquefaction;
+  def.contact_friction_scale = contact_friction_scale;
+  liquefaction::attach_liquefaction(model, def);
   model.advance(20);
   const auto* l = liquefaction::liquefaction_of(model);
   ASSERT_NE(l, nullptr);
@@ -366,6 +435,7 @@ liquefaction: {initial_saturation: 0.75, update_interval_steps: 2}
   const double g0 = liquefaction::rolling_friction_from_saturation(s0);
   ASSERT_LT(f0, 0.8);
   ASSERT_LT(g0, 0.6);
+  const double c = contact_friction_scale;
   const dem::ParticleArrays& p = model.particles();
   const std::vector<std::size_t>& layer = model.particle_layer();
   ASSERT_EQ(layer.size(), p.size());
@@ -376,16 +446,29 @@ liquefaction: {initial_saturation: 0.75, update_interval_steps: 2}
     const double g = liquefaction::rolling_friction_from_saturation(sat);
     if (layer[i] == 0) {
       ++given;
-      EXPECT_NEAR(p.friction[i], 0.2 * f / f0, 1e-4 * 0.2) << i;
-      EXPECT_NEAR(p.rolling_friction[i], 0.15 * g / g0, 1e-4 * 0.15) << i;
+      EXPECT_NEAR(p.friction[i], c * 0.2 * f / f0, 1e-4 * c * 0.2) << i;
+      EXPECT_NEAR(p.rolling_friction[i], c * 0.15 * g / g0, 1e-4 * c * 0.15) << i;
     } else {
       ++law;
-      EXPECT_NEAR(p.friction[i], f, 1e-4 * f) << i;
-      EXPECT_NEAR(p.rolling_friction[i], g, 1e-4 * g) << i;
+      EXPECT_NEAR(p.friction[i], c * f, 1e-4 * c * f) << i;
+      EXPECT_NEAR(p.rolling_friction[i], c * g, 1e-4 * c * g) << i;
     }
   }
   EXPECT_GT(given, 0);
   EXPECT_GT(law, 0);
+}
+
+TEST(LiquefactionSchema, ExplicitLayerFrictionScalesTheSaturationLaw) {
+  expect_layer_frictions(1.0);
+}
+
+TEST(LiquefactionSchema, TheContactFrictionScaleMultipliesBothLaws) {
+  expect_layer_frictions(3.0);
+  liquefaction::CargoLiquefactionDef def;
+  for (double bad : {0.0, -1.0, std::nan("")}) {
+    def.contact_friction_scale = bad;
+    EXPECT_THROW(liquefaction::validate(def), std::invalid_argument) << bad;
+  }
 }
 
 }  // namespace

@@ -121,6 +121,7 @@ int calibrate_command(const Args& args) {
       throw std::invalid_argument("--duration must be positive, --fills and --threads at least 1");
     }
     o.verification_seeds = draw_seeds(verification_draw, draw_seed);
+    command_line += "  (verification seeds drawn with seed " + std::to_string(draw_seed) + ")";
     const analysis::CoarseGrainingCalibration c = analysis::calibrate_coarse_graining(o);
     std::printf("%s of %s: full bed %d disks (r %.3f m)\n", c.hold_name.c_str(),
                 o.scene_file.c_str(), c.full_particle_count, c.full_radius);

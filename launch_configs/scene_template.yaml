@@ -195,8 +195,13 @@ waves:
 #     settle_time_s: 6.0      # settling of the reduced model [s], default cargo.fill.settle_time_s
 #     liquefaction_interval_steps: 5   # liquefaction update every k steps, 1..1000
 #     dt_of_stable_limit: 0.7 # time step as a share of the stable limit, (0, 1]
-#     hardening_scale: 1.0    # K_G^p of the reduced model over the simulator's: the coarse-graining
-#                             # rule for the compaction rate, calibrated per scene (see bags/README.md)
+#     coarse_graining: ../coarse_graining.yaml   # the rule `holdwatch calibrate` wrote (relative
+#                             # to this file): the two scales below at the bed's radius ratio
+#                             # r_reduced / r; refused beside them, or outside the fitted ratios
+#     hardening_scale: 1.0    # or given: K_G^p of the reduced model over the simulator's (the
+#                             # compaction rate), default 1
+#     friction_scale: 1.0     # and the multiplier of both contact friction laws (the bed's shift),
+#                             # default 1
 #     dt_s: 0.005             # or an explicit time step [s] (refused above the stable limit)
 #   pressure_sensors:         # installed transducers the predictor assimilates
 #     - {hold: 3, index: 0, y_m: 0.0, z_m: -6.8, radius_m: 2.0}   # index j, position [m],

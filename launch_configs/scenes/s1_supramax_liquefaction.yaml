@@ -69,7 +69,8 @@ sensors:
     - {hold: 3, index: 1, y_m: -6.0, z_m: -6.8, radius_m: 1.5, rate_hz: 2, noise_pa: 200, seed: 203}
 predictor:
   holds: [1, 3]                 # monitored holds (hold 3 is the wet one; hold 1 a dry reference)
-  model: {particle_count: 64, liquefaction_interval_steps: 5}
+  # Coarse graining calibrated against the simulator's bed (holdwatch calibrate, README).
+  model: {particle_count: 64, liquefaction_interval_steps: 5, coarse_graining: ../coarse_graining.yaml}
   pressure_sensors:             # transducers installed on the centreline, 2 m above the inner bottom
     - {hold: 1, index: 0, y_m: 0.0, z_m: -6.8, radius_m: 2.0}
     - {hold: 1, index: 1, y_m: -6.0, z_m: -6.8, radius_m: 2.0}

@@ -16,6 +16,7 @@ namespace holdwatch::analysis {
 namespace {
 
 namespace fs = std::filesystem;
+using scene::load_yaml_mapping;
 using scene::Range;
 using scene::SceneError;
 using scene::YamlReader;
@@ -214,16 +215,7 @@ std::uint64_t text_hash(const std::string& text) {
 MatrixDef load_matrix(const std::string& path) {
   MatrixDef m;
   m.file = path;
-  YAML::Node root_node;
-  try {
-    root_node = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw SceneError(path, "", "cannot open the matrix file");
-  } catch (const YAML::Exception& e) {
-    throw SceneError(path, "",
-                     "not valid YAML (line " + std::to_string(e.mark.line + 1) + "): " + e.msg);
-  }
-  if (!root_node.IsMap()) throw SceneError(path, "", "a matrix file must be a YAML mapping");
+  const YAML::Node root_node = load_yaml_mapping(path, "matrix file");
   YamlReader root(root_node, path, "", nullptr);
   m.name = root.text("name", "");
   if (!file_name_safe(m.name)) root.fail("name", "is required: letters, digits, '_' or '.'");

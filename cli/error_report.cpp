@@ -25,6 +25,19 @@
 namespace holdwatch::cli {
 namespace {
 
+// Sample k (k >= 1) of a roll record as the IMU would give it: the roll, its rate by backward
+// difference and the specific force of a ship that only rolls.
+predictor::ImuInput imu_sample(const analysis::RollRecord& roll, std::size_t k) {
+  predictor::ImuInput in;
+  in.stamp = roll.time[k];
+  in.frame_id = "imu_link";
+  in.roll = roll.roll[k];
+  in.roll_rate = (roll.roll[k] - roll.roll[k - 1]) / (roll.time[k] - roll.time[k - 1]);
+  in.accel_y = kGravity * std::sin(in.roll);
+  in.accel_z = kGravity * std::cos(in.roll);
+  return in;
+}
+
 double crossing_time(const std::vector<double>& v, double step, double level) {
   for (std::size_t k = 0; k < v.size(); ++k) {
     if (v[k] >= level) return static_cast<double>(k) * step;
@@ -236,13 +249,7 @@ int forecast_command(const std::vector<std::string>& args) {
   const auto t0 = Clock::now();
   long fed = 0;
   for (std::size_t k = 1; k < roll.time.size(); ++k) {
-    predictor::ImuInput in;
-    in.stamp = roll.time[k];
-    in.frame_id = "imu_link";
-    in.roll = roll.roll[k];
-    in.roll_rate = (roll.roll[k] - roll.roll[k - 1]) / (roll.time[k] - roll.time[k - 1]);
-    in.accel_y = 9.81 * std::sin(in.roll);
-    in.accel_z = 9.81 * std::cos(in.roll);
+    const predictor::ImuInput in = imu_sample(roll, k);
     p.on_imu(in, in.stamp);
     p.advance();
     ++fed;
@@ -324,13 +331,7 @@ int budget_command(const std::vector<std::string>& args) {
     double next_reading = 0.5, next_assessment = 1;
     for (std::size_t k = 1; k < roll.time.size() && roll.time[k] <= duration; ++k) {
       const double t = roll.time[k];
-      predictor::ImuInput in;
-      in.stamp = t;
-      in.frame_id = "imu_link";
-      in.roll = roll.roll[k];
-      in.roll_rate = (roll.roll[k] - roll.roll[k - 1]) / (t - roll.time[k - 1]);
-      in.accel_y = 9.81 * std::sin(in.roll);
-      in.accel_z = 9.81 * std::cos(in.roll);
+      const predictor::ImuInput in = imu_sample(roll, k);
       p.on_imu(in, t);
       p.advance();
       if (t >= next_reading) {

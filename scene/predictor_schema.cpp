@@ -33,16 +33,7 @@ struct CoarseGrainingLevel {
 
 // The levels of a rule file (analysis/coarse_graining.hpp writes it), in increasing ratio.
 std::vector<CoarseGrainingLevel> read_coarse_graining_rule(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw SceneError(file, "", "cannot open the coarse-graining rule");
-  } catch (const YAML::Exception& e) {
-    throw SceneError(file, "",
-                     "not valid YAML (line " + std::to_string(e.mark.line + 1) + "): " + e.msg);
-  }
-  if (!root.IsMap()) throw SceneError(file, "", "a coarse-graining rule must be a YAML mapping");
+  const YAML::Node root = load_yaml_mapping(file, "coarse-graining rule");
   YamlReader r(root, file, "", nullptr);
   for (const char* k : {"reference", "conditions", "calibration_seeds", "verification_seeds"}) {
     r.raw(k);  // what the rule was fitted on: read by people, not by the loader

@@ -212,4 +212,18 @@ void YamlReader::finish() const {
   }
 }
 
+YAML::Node load_yaml_mapping(const std::string& path, const std::string& what) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw SceneError(path, "", "cannot open the " + what);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(path, "",
+                     "not valid YAML (line " + std::to_string(e.mark.line + 1) + "): " + e.msg);
+  }
+  if (!root.IsMap()) throw SceneError(path, "", "a " + what + " must be a YAML mapping");
+  return root;
+}
+
 }  // namespace holdwatch::scene

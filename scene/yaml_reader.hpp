@@ -71,4 +71,8 @@ class YamlReader {
   std::set<std::string> read_;
 };
 
+/// The YAML mapping in the file `path`. Throws SceneError naming the file when it cannot be
+/// opened, is not valid YAML or is not a mapping; `what` names the kind of file ("matrix file").
+YAML::Node load_yaml_mapping(const std::string& path, const std::string& what);
+
 }  // namespace holdwatch::scene

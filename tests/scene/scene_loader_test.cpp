@@ -347,7 +347,7 @@ TEST(PredictorSchema, ACoarseGrainingRuleGivesTheScalesAtTheHoldsRadiusRatio) {
                          "  - {radius_ratio: 2.8284271247461903, particle_count: 32,\n"
                          "     hardening_scale: 0.75, friction_scale: 2.0}\n";
   const std::string s1 = kSourceDir + "/launch_configs/scenes/s1_supramax_heel.yaml";
-  const Scene plain = load_scene(s1);
+  const Scene plain = load_scene(s1, {parse_override("predictor.model.coarse_graining=~")});
   const double k_g_p = plain.liquefaction->ubcsand.k_g_p;
   ASSERT_EQ(plain.predictor->holds.front().liquefaction.contact_friction_scale, 1.0);
   // 64 of 256 disks: the fitted ratio 2, named relative to the scene's folder.

@@ -48,7 +48,7 @@ void LcmLogWriter::writeEvent(const std::string& channel, msg::TimeNs stamp_ns, 
   e.eventnum = static_cast<std::int64_t>(count_);
   e.timestamp = std::max<msg::TimeNs>(stamp_ns, 0) / 1000;
   e.channel = channel;
-  e.datalen = tr::convert::wireLength(size);
+  e.datalen = tr::convert::wire_length(size);
   e.data = const_cast<void*>(data);  // LogEvent's field is not const; writeEvent only reads it
   if (impl_->log->writeEvent(&e) != 0) {
     const int err = errno;
@@ -63,7 +63,7 @@ void LcmLogWriter::writeT(const std::string& topic, const M& m) {
   const msg::TimeNs stamp = stampOf(AnyMessage(m));
   std::vector<std::uint8_t> buf;
   try {
-    auto l = tr::LcmConverter::toMessage(m);
+    auto l = tr::LcmConverter::to_message(m);
     const int n = l.getEncodedSize();
     buf.resize(static_cast<std::size_t>(n));
     if (l.encode(buf.data(), 0, n) != n) throw BagError("encoding failed");
@@ -181,7 +181,7 @@ AnyMessage decodeAs(const std::vector<std::uint8_t>& data) {
   if (l.decode(data.data(), 0, n) != n) {
     throw BagError(std::string("the data is not a whole holdwatch_lcm::") + L::getTypeName());
   }
-  return AnyMessage(tr::LcmConverter::fromMessage(l));
+  return AnyMessage(tr::LcmConverter::from_message(l));
 }
 
 AnyMessage decode(MessageKind kind, const std::vector<std::uint8_t>& data) {

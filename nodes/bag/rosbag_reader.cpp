@@ -96,7 +96,7 @@ AnyMessage convertAs(const rosbag::MessageInstance& m) {
   if constexpr (K == MessageKind::kSceneText) {
     return AnyMessage(SceneText{p.data});
   } else {
-    return AnyMessage(tr::RosConverter::fromMessage(p));
+    return AnyMessage(tr::RosConverter::from_message(p));
   }
 }
 
@@ -222,8 +222,8 @@ RosBagReader::RosBagReader(const std::string& path, const ReaderOptions& options
       topics_.push_back(s);
       if (!s.holdwatch) stats_.skipped_topics[topic] = s.type;
     }
-    begin_ns_ = tr::RosConverter::fromMessage(impl_->view->getBeginTime());
-    end_ns_ = tr::RosConverter::fromMessage(impl_->view->getEndTime());
+    begin_ns_ = tr::RosConverter::from_message(impl_->view->getBeginTime());
+    end_ns_ = tr::RosConverter::from_message(impl_->view->getEndTime());
   } catch (const std::exception& e) {
     throw BagError(path + ": corrupt bag index: " + e.what());
   }
@@ -267,7 +267,7 @@ bool RosBagReader::next(BagMessage& out) {
       }
       BagMessage result;
       result.topic = tracker_.mapped(topic);
-      result.time_ns = tr::RosConverter::fromMessage(m.getTime());
+      result.time_ns = tr::RosConverter::from_message(m.getTime());
       try {
         result.message = convert(*k->second, m);
       } catch (const std::exception& e) {

@@ -24,7 +24,7 @@ namespace {
 ros::Time recordTime(msg::TimeNs t_ns) {
   // rosbag refuses times below ros::TIME_MIN (1 ns); negative stamps are refused by the
   // converter anyway.
-  return tr::RosConverter::toMessage(std::max<msg::TimeNs>(t_ns, 1));
+  return tr::RosConverter::to_message(std::max<msg::TimeNs>(t_ns, 1));
 }
 }  // namespace
 
@@ -67,7 +67,7 @@ void RosBagWriter::writeT(const std::string& topic, const M& m) {
   if (!impl_->open) throw BagError(path_ + ": write after close");
   const msg::TimeNs stamp = stampOf(AnyMessage(m));
   try {
-    const auto ros_msg = tr::RosConverter::toMessage(m);
+    const auto ros_msg = tr::RosConverter::to_message(m);
     const ros::Time t = recordTime(stamp);
     if (impl_->pending_scene) {
       std_msgs::String s;

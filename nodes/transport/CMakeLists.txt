@@ -4,8 +4,9 @@
 #   holdwatch_transport_lcm        LCM tcpq/memq (if holdwatch_msgs_lcm)
 #   holdwatch_transport_dds        Fast DDS     (if holdwatch_msgs_dds)
 #   holdwatch_transport            makeTransport(name): links every backend that was built
-# Each backend owns its converter file (<transport>_converters.cpp). Backend headers include no
-# middleware headers (pimpl), so users of the factory need only this directory.
+# Each backend owns its converter file (<transport>_converters.cpp; ROS and LCM instantiate the
+# shared mapping of message_converter.hpp). Backend headers include no middleware headers
+# (pimpl), so users of the factory need only this directory.
 add_library(holdwatch_transport_inprocess STATIC transport.cpp inprocess_transport.cpp parameters.cpp)
 target_include_directories(holdwatch_transport_inprocess PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)

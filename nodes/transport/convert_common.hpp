@@ -16,7 +16,7 @@ struct SecNsec {
   std::uint32_t nsec;  // [ns] 0..999999999
 };
 
-inline SecNsec splitStamp(msg::TimeNs t_ns) {
+inline SecNsec split_stamp(msg::TimeNs t_ns) {
   constexpr std::int64_t kNs = 1000000000;
   if (t_ns < 0 || t_ns / kNs > std::numeric_limits<std::uint32_t>::max()) {
     throw std::invalid_argument("stamp " + std::to_string(t_ns) +
@@ -25,13 +25,13 @@ inline SecNsec splitStamp(msg::TimeNs t_ns) {
   return {static_cast<std::uint32_t>(t_ns / kNs), static_cast<std::uint32_t>(t_ns % kNs)};
 }
 
-inline msg::TimeNs joinStamp(std::uint32_t sec, std::uint32_t nsec) {
+inline msg::TimeNs join_stamp(std::uint32_t sec, std::uint32_t nsec) {
   if (nsec > 999999999u) throw std::invalid_argument("time nsec field above 999999999");
   return static_cast<msg::TimeNs>(sec) * 1000000000 + static_cast<msg::TimeNs>(nsec);
 }
 
 template <class E>
-E enumFromWire(int value, int lo, int hi, const char* what) {
+E enum_from_wire(int value, int lo, int hi, const char* what) {
   if (value < lo || value > hi) {
     throw std::invalid_argument(std::string(what) + " value " + std::to_string(value) +
                                 " out of range " + std::to_string(lo) + ".." + std::to_string(hi));
@@ -39,24 +39,24 @@ E enumFromWire(int value, int lo, int hi, const char* what) {
   return static_cast<E>(value);
 }
 
-inline msg::DiagnosticLevel levelFromWire(int v) {
-  return enumFromWire<msg::DiagnosticLevel>(v, 0, 3, "DiagnosticStatus.level");
+inline msg::DiagnosticLevel level_from_wire(int v) {
+  return enum_from_wire<msg::DiagnosticLevel>(v, 0, 3, "DiagnosticStatus.level");
 }
-inline msg::ModelHealth healthFromWire(int v) {
-  return enumFromWire<msg::ModelHealth>(v, 0, 2, "CargoState.model_health");
+inline msg::ModelHealth health_from_wire(int v) {
+  return enum_from_wire<msg::ModelHealth>(v, 0, 2, "CargoState.model_health");
 }
-inline msg::AlertPriority priorityFromWire(int v) {
-  return enumFromWire<msg::AlertPriority>(v, 1, 3, "StabilityWarning.priority");
+inline msg::AlertPriority priority_from_wire(int v) {
+  return enum_from_wire<msg::AlertPriority>(v, 1, 3, "StabilityWarning.priority");
 }
-inline msg::AlertState stateFromWire(int v) {
-  return enumFromWire<msg::AlertState>(v, 0, 4, "StabilityWarning.state");
+inline msg::AlertState state_from_wire(int v) {
+  return enum_from_wire<msg::AlertState>(v, 0, 4, "StabilityWarning.state");
 }
-inline msg::AckCommand commandFromWire(int v) {
-  return enumFromWire<msg::AckCommand>(v, 1, 4, "StabilityAck.command");
+inline msg::AckCommand command_from_wire(int v) {
+  return enum_from_wire<msg::AckCommand>(v, 1, 4, "StabilityAck.command");
 }
 
 // Wire formats that share one length for the forecast arrays (LCM) need equal lengths.
-inline void checkForecastLengths(const msg::CargoForecast& f) {
+inline void check_forecast_lengths(const msg::CargoForecast& f) {
   const std::size_t n = f.times_s.size();
   for (const auto* v :
        {&f.liquefied_fraction_p10, &f.liquefied_fraction_p50, &f.liquefied_fraction_p90,
@@ -72,7 +72,7 @@ inline void checkForecastLengths(const msg::CargoForecast& f) {
 }
 
 // Containers on the wire count with int32.
-inline std::int32_t wireLength(std::size_t n) {
+inline std::int32_t wire_length(std::size_t n) {
   if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
     throw std::invalid_argument("array too long for the wire format");
   }

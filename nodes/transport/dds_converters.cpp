@@ -11,43 +11,43 @@ namespace dm = dds_types::diagnostic_msgs;
 namespace hm = dds_types::holdwatch_msgs;
 
 namespace {
-gm::Vector3 toDds(const msg::Vector3& v) {
+gm::Vector3 to_dds(const msg::Vector3& v) {
   gm::Vector3 r;
   r.x(v.x);
   r.y(v.y);
   r.z(v.z);
   return r;
 }
-msg::Vector3 fromDds(const gm::Vector3& v) {
+msg::Vector3 from_dds(const gm::Vector3& v) {
   return {v.x(), v.y(), v.z()};
 }
 }  // namespace
 
-dds_types::std_msgs::Time DdsConverter::toMessage(msg::TimeNs t_ns) {
-  const auto t = convert::splitStamp(t_ns);
+dds_types::std_msgs::Time DdsConverter::to_message(msg::TimeNs t_ns) {
+  const auto t = convert::split_stamp(t_ns);
   dds_types::std_msgs::Time r;
   r.sec(t.sec);
   r.nsec(t.nsec);
   return r;
 }
-msg::TimeNs DdsConverter::fromMessage(const dds_types::std_msgs::Time& t) {
-  return convert::joinStamp(t.sec(), t.nsec());
+msg::TimeNs DdsConverter::from_message(const dds_types::std_msgs::Time& t) {
+  return convert::join_stamp(t.sec(), t.nsec());
 }
 
-dds_types::std_msgs::Header DdsConverter::toMessage(const msg::Header& m) {
+dds_types::std_msgs::Header DdsConverter::to_message(const msg::Header& m) {
   dds_types::std_msgs::Header r;
   r.seq(m.seq);
-  r.stamp(toMessage(m.stamp_ns));
+  r.stamp(to_message(m.stamp_ns));
   r.frame_id(m.frame_id);
   return r;
 }
-msg::Header DdsConverter::fromMessage(const dds_types::std_msgs::Header& m) {
-  return {m.seq(), fromMessage(m.stamp()), m.frame_id()};
+msg::Header DdsConverter::from_message(const dds_types::std_msgs::Header& m) {
+  return {m.seq(), from_message(m.stamp()), m.frame_id()};
 }
 
-dds_types::sensor_msgs::Imu DdsConverter::toMessage(const msg::Imu& m) {
+dds_types::sensor_msgs::Imu DdsConverter::to_message(const msg::Imu& m) {
   dds_types::sensor_msgs::Imu r;
-  r.header(toMessage(m.header));
+  r.header(to_message(m.header));
   gm::Quaternion q;
   q.x(m.orientation.x);
   q.y(m.orientation.y);
@@ -55,39 +55,39 @@ dds_types::sensor_msgs::Imu DdsConverter::toMessage(const msg::Imu& m) {
   q.w(m.orientation.w);
   r.orientation(q);
   r.orientation_covariance(m.orientation_covariance_rad2);
-  r.angular_velocity(toDds(m.angular_velocity_rad_s));
+  r.angular_velocity(to_dds(m.angular_velocity_rad_s));
   r.angular_velocity_covariance(m.angular_velocity_covariance_rad2_s2);
-  r.linear_acceleration(toDds(m.linear_acceleration_m_s2));
+  r.linear_acceleration(to_dds(m.linear_acceleration_m_s2));
   r.linear_acceleration_covariance(m.linear_acceleration_covariance_m2_s4);
   return r;
 }
-msg::Imu DdsConverter::fromMessage(const dds_types::sensor_msgs::Imu& m) {
+msg::Imu DdsConverter::from_message(const dds_types::sensor_msgs::Imu& m) {
   msg::Imu r;
-  r.header = fromMessage(m.header());
+  r.header = from_message(m.header());
   const auto& q = m.orientation();
   r.orientation = {q.x(), q.y(), q.z(), q.w()};
   r.orientation_covariance_rad2 = m.orientation_covariance();
-  r.angular_velocity_rad_s = fromDds(m.angular_velocity());
+  r.angular_velocity_rad_s = from_dds(m.angular_velocity());
   r.angular_velocity_covariance_rad2_s2 = m.angular_velocity_covariance();
-  r.linear_acceleration_m_s2 = fromDds(m.linear_acceleration());
+  r.linear_acceleration_m_s2 = from_dds(m.linear_acceleration());
   r.linear_acceleration_covariance_m2_s4 = m.linear_acceleration_covariance();
   return r;
 }
 
-dds_types::sensor_msgs::FluidPressure DdsConverter::toMessage(const msg::FluidPressure& m) {
+dds_types::sensor_msgs::FluidPressure DdsConverter::to_message(const msg::FluidPressure& m) {
   dds_types::sensor_msgs::FluidPressure r;
-  r.header(toMessage(m.header));
+  r.header(to_message(m.header));
   r.fluid_pressure(m.fluid_pressure_pa);
   r.variance(m.variance_pa2);
   return r;
 }
-msg::FluidPressure DdsConverter::fromMessage(const dds_types::sensor_msgs::FluidPressure& m) {
-  return {fromMessage(m.header()), m.fluid_pressure(), m.variance()};
+msg::FluidPressure DdsConverter::from_message(const dds_types::sensor_msgs::FluidPressure& m) {
+  return {from_message(m.header()), m.fluid_pressure(), m.variance()};
 }
 
-dm::DiagnosticArray DdsConverter::toMessage(const msg::DiagnosticArray& m) {
+dm::DiagnosticArray DdsConverter::to_message(const msg::DiagnosticArray& m) {
   dm::DiagnosticArray r;
-  r.header(toMessage(m.header));
+  r.header(to_message(m.header));
   for (const auto& s : m.status) {
     dm::DiagnosticStatus ds;
     ds.level(static_cast<std::int8_t>(s.level));
@@ -104,12 +104,12 @@ dm::DiagnosticArray DdsConverter::toMessage(const msg::DiagnosticArray& m) {
   }
   return r;
 }
-msg::DiagnosticArray DdsConverter::fromMessage(const dm::DiagnosticArray& m) {
+msg::DiagnosticArray DdsConverter::from_message(const dm::DiagnosticArray& m) {
   msg::DiagnosticArray r;
-  r.header = fromMessage(m.header());
+  r.header = from_message(m.header());
   for (const auto& s : m.status()) {
     msg::DiagnosticStatus ps;
-    ps.level = convert::levelFromWire(s.level());
+    ps.level = convert::level_from_wire(s.level());
     ps.name = s.name();
     ps.message = s.message();
     ps.hardware_id = s.hardware_id();
@@ -119,18 +119,18 @@ msg::DiagnosticArray DdsConverter::fromMessage(const dm::DiagnosticArray& m) {
   return r;
 }
 
-dds_types::rosgraph_msgs::Clock DdsConverter::toMessage(const msg::Clock& m) {
+dds_types::rosgraph_msgs::Clock DdsConverter::to_message(const msg::Clock& m) {
   dds_types::rosgraph_msgs::Clock r;
-  r.clock(toMessage(m.clock_ns));
+  r.clock(to_message(m.clock_ns));
   return r;
 }
-msg::Clock DdsConverter::fromMessage(const dds_types::rosgraph_msgs::Clock& m) {
-  return {fromMessage(m.clock())};
+msg::Clock DdsConverter::from_message(const dds_types::rosgraph_msgs::Clock& m) {
+  return {from_message(m.clock())};
 }
 
-hm::CargoState DdsConverter::toMessage(const msg::CargoState& m) {
+hm::CargoState DdsConverter::to_message(const msg::CargoState& m) {
   hm::CargoState r;
-  r.header(toMessage(m.header));
+  r.header(to_message(m.header));
   r.hold_index(m.hold_index);
   r.liquefied_fraction(m.liquefied_fraction);
   r.mean_saturation(m.mean_saturation);
@@ -149,9 +149,9 @@ hm::CargoState DdsConverter::toMessage(const msg::CargoState& m) {
   r.model_health(static_cast<std::uint8_t>(m.model_health));
   return r;
 }
-msg::CargoState DdsConverter::fromMessage(const hm::CargoState& m) {
+msg::CargoState DdsConverter::from_message(const hm::CargoState& m) {
   msg::CargoState r;
-  r.header = fromMessage(m.header());
+  r.header = from_message(m.header());
   r.hold_index = m.hold_index();
   r.liquefied_fraction = m.liquefied_fraction();
   r.mean_saturation = m.mean_saturation();
@@ -167,14 +167,14 @@ msg::CargoState DdsConverter::fromMessage(const hm::CargoState& m) {
   r.saturation_spread = m.saturation_spread();
   r.ensemble_members = m.ensemble_members();
   r.pore_pressure_pa = m.pore_pressure();
-  r.model_health = convert::healthFromWire(m.model_health());
+  r.model_health = convert::health_from_wire(m.model_health());
   return r;
 }
 
-hm::CargoForecast DdsConverter::toMessage(const msg::CargoForecast& m) {
-  convert::checkForecastLengths(m);
+hm::CargoForecast DdsConverter::to_message(const msg::CargoForecast& m) {
+  convert::check_forecast_lengths(m);
   hm::CargoForecast r;
-  r.header(toMessage(m.header));
+  r.header(to_message(m.header));
   r.horizon(m.horizon_s);
   r.times(m.times_s);
   r.liquefied_fraction_p10(m.liquefied_fraction_p10);
@@ -200,9 +200,9 @@ hm::CargoForecast DdsConverter::toMessage(const msg::CargoForecast& m) {
   }
   return r;
 }
-msg::CargoForecast DdsConverter::fromMessage(const hm::CargoForecast& m) {
+msg::CargoForecast DdsConverter::from_message(const hm::CargoForecast& m) {
   msg::CargoForecast r;
-  r.header = fromMessage(m.header());
+  r.header = from_message(m.header());
   r.horizon_s = m.horizon();
   r.times_s = m.times();
   r.liquefied_fraction_p10 = m.liquefied_fraction_p10();
@@ -224,9 +224,9 @@ msg::CargoForecast DdsConverter::fromMessage(const hm::CargoForecast& m) {
   return r;
 }
 
-hm::StabilityWarning DdsConverter::toMessage(const msg::StabilityWarning& m) {
+hm::StabilityWarning DdsConverter::to_message(const msg::StabilityWarning& m) {
   hm::StabilityWarning r;
-  r.header(toMessage(m.header));
+  r.header(to_message(m.header));
   r.priority(static_cast<std::uint8_t>(m.priority));
   r.state(static_cast<std::uint8_t>(m.state));
   r.alert_id(m.alert_id);
@@ -241,11 +241,11 @@ hm::StabilityWarning DdsConverter::toMessage(const msg::StabilityWarning& m) {
   r.threshold(m.threshold);
   return r;
 }
-msg::StabilityWarning DdsConverter::fromMessage(const hm::StabilityWarning& m) {
+msg::StabilityWarning DdsConverter::from_message(const hm::StabilityWarning& m) {
   msg::StabilityWarning r;
-  r.header = fromMessage(m.header());
-  r.priority = convert::priorityFromWire(m.priority());
-  r.state = convert::stateFromWire(m.state());
+  r.header = from_message(m.header());
+  r.priority = convert::priority_from_wire(m.priority());
+  r.state = convert::state_from_wire(m.state());
   r.alert_id = m.alert_id();
   r.instance = m.instance();
   r.revision = m.revision();
@@ -259,26 +259,26 @@ msg::StabilityWarning DdsConverter::fromMessage(const hm::StabilityWarning& m) {
   return r;
 }
 
-hm::StabilityAck DdsConverter::toMessage(const msg::StabilityAck& m) {
+hm::StabilityAck DdsConverter::to_message(const msg::StabilityAck& m) {
   hm::StabilityAck r;
-  r.header(toMessage(m.header));
+  r.header(to_message(m.header));
   r.alert_id(m.alert_id);
   r.instance(m.instance);
   r.command(static_cast<std::uint8_t>(m.command));
   return r;
 }
-msg::StabilityAck DdsConverter::fromMessage(const hm::StabilityAck& m) {
+msg::StabilityAck DdsConverter::from_message(const hm::StabilityAck& m) {
   msg::StabilityAck r;
-  r.header = fromMessage(m.header());
+  r.header = from_message(m.header());
   r.alert_id = m.alert_id();
   r.instance = m.instance();
-  r.command = convert::commandFromWire(m.command());
+  r.command = convert::command_from_wire(m.command());
   return r;
 }
 
-hm::Truth DdsConverter::toMessage(const msg::Truth& m) {
+hm::Truth DdsConverter::to_message(const msg::Truth& m) {
   hm::Truth r;
-  r.header(toMessage(m.header));
+  r.header(to_message(m.header));
   r.roll(m.roll_rad);
   r.heel(m.heel_rad);
   for (const auto& h : m.holds) {
@@ -290,9 +290,9 @@ hm::Truth DdsConverter::toMessage(const msg::Truth& m) {
   }
   return r;
 }
-msg::Truth DdsConverter::fromMessage(const hm::Truth& m) {
+msg::Truth DdsConverter::from_message(const hm::Truth& m) {
   msg::Truth r;
-  r.header = fromMessage(m.header());
+  r.header = from_message(m.header());
   r.roll_rad = m.roll();
   r.heel_rad = m.heel();
   for (const auto& h : m.holds()) {

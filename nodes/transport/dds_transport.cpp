@@ -276,7 +276,7 @@ struct DdsTransport::Impl {
         if (!info.valid_data) continue;
         std::shared_ptr<const M> m;
         try {
-          m = std::make_shared<const M>(DdsConverter::fromMessage(sample));
+          m = std::make_shared<const M>(DdsConverter::from_message(sample));
         } catch (const std::invalid_argument& e) {
           impl_->reject(topic_ + ": " + e.what());
           continue;
@@ -345,7 +345,7 @@ DdsTransport::~DdsTransport() = default;
 
 template <class M>
 void DdsTransport::advertiseT(const std::string& topic, Qos qos) {
-  using Wire = decltype(DdsConverter::toMessage(std::declval<const M&>()));
+  using Wire = decltype(DdsConverter::to_message(std::declval<const M&>()));
   if (impl_->writers.count(topic)) return;
   fdds::Topic* t = impl_->topicFor<Wire>(topic);
   auto listener = std::make_unique<Impl::WriterListener>(impl_.get(), topic);
@@ -363,7 +363,7 @@ template <class M>
 void DdsTransport::publishT(const std::string& topic, Qos qos, const M& m) {
   advertiseT<M>(topic, qos);
   try {
-    auto wire = DdsConverter::toMessage(m);
+    auto wire = DdsConverter::to_message(m);
     if (!impl_->writers.at(topic)->write(&wire)) {
       ++impl_->rejected;
       return;
@@ -377,7 +377,7 @@ void DdsTransport::publishT(const std::string& topic, Qos qos, const M& m) {
 
 template <class M>
 void DdsTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb) {
-  using Wire = decltype(DdsConverter::toMessage(std::declval<const M&>()));
+  using Wire = decltype(DdsConverter::to_message(std::declval<const M&>()));
   fdds::Topic* t = impl_->topicFor<Wire>(topic);
   auto listener =
       std::make_unique<Impl::ReaderListener<M, Wire>>(impl_.get(), topic, std::move(cb));

@@ -64,7 +64,7 @@ struct Handler final : HandlerBase {
     M m;
     if (problem.empty()) {
       try {
-        m = LcmConverter::fromMessage(wire);
+        m = LcmConverter::from_message(wire);
       } catch (const std::invalid_argument& e) {
         problem = e.what();
       }
@@ -197,7 +197,7 @@ void LcmTransport::advertiseT(const std::string&, Qos) {}
 template <class M>
 void LcmTransport::publishT(const std::string& topic, Qos, const M& m) {
   try {
-    const auto wire = LcmConverter::toMessage(m);
+    const auto wire = LcmConverter::to_message(m);
     if (!impl_->check()) {
       std::lock_guard<std::mutex> lock(impl_->health_mutex);
       ++impl_->health.dropped_offline;
@@ -218,7 +218,7 @@ void LcmTransport::publishT(const std::string& topic, Qos, const M& m) {
 
 template <class M>
 void LcmTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb) {
-  using Wire = decltype(LcmConverter::toMessage(std::declval<const M&>()));
+  using Wire = decltype(LcmConverter::to_message(std::declval<const M&>()));
   Impl* impl = impl_.get();
   auto handler = std::make_unique<Handler<M, Wire>>(
       topic, qos, std::move(cb), &impl_->stats.delivered, [impl](std::string why) {

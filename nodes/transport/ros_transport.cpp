@@ -341,7 +341,7 @@ RosTransport::~RosTransport() = default;
 
 template <class M>
 void RosTransport::advertiseT(const std::string& topic, Qos qos) {
-  using Wire = decltype(RosConverter::toMessage(std::declval<const M&>()));
+  using Wire = decltype(RosConverter::to_message(std::declval<const M&>()));
   if (impl_->publishers.count(topic)) return;
   impl_->publishers.emplace(topic, impl_->nh->advertise<Wire>(topic, queueSize(qos)));
   impl_->registered(true, topic, ros::message_traits::DataType<Wire>::value());
@@ -351,7 +351,7 @@ template <class M>
 void RosTransport::publishT(const std::string& topic, Qos qos, const M& m) {
   advertiseT<M>(topic, qos);
   try {
-    const auto wire = RosConverter::toMessage(m);
+    const auto wire = RosConverter::to_message(m);
     impl_->publishers.at(topic).publish(wire);
     ++impl_->published;
   } catch (const std::invalid_argument&) {
@@ -362,13 +362,13 @@ void RosTransport::publishT(const std::string& topic, Qos qos, const M& m) {
 
 template <class M>
 void RosTransport::subscribeT(const std::string& topic, Qos qos, Callback<M> cb) {
-  using Wire = decltype(RosConverter::toMessage(std::declval<const M&>()));
+  using Wire = decltype(RosConverter::to_message(std::declval<const M&>()));
   Impl* impl = impl_.get();
   boost::function<void(const typename Wire::ConstPtr&)> f =
       [impl, topic, cb = std::move(cb)](const typename Wire::ConstPtr& wire) {
         M m;
         try {
-          m = RosConverter::fromMessage(*wire);
+          m = RosConverter::from_message(*wire);
         } catch (const std::invalid_argument& e) {
           impl->reject(topic + ": " + e.what());
           return;

@@ -29,7 +29,7 @@ int decode_picked_type(const std::uint8_t* data, std::size_t size, Decode&& deco
 template <class Converter, class Wire>
 void convert_or_refuse(const Wire& m) {
   try {
-    Converter::fromMessage(m);
+    Converter::from_message(m);
   } catch (const std::invalid_argument&) {
   }
 }

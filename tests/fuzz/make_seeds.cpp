@@ -48,21 +48,21 @@ void messageSeeds(int selector, const char* name) {
     const std::string tag = std::string(name) + "-" + std::to_string(i);
     const std::string sel(1, static_cast<char>(selector));
     {
-      const auto r = tr::RosConverter::toMessage(plain);
+      const auto r = tr::RosConverter::to_message(plain);
       std::vector<std::uint8_t> buf(ros::serialization::serializationLength(r));
       ros::serialization::OStream s(buf.data(), static_cast<std::uint32_t>(buf.size()));
       ros::serialization::serialize(s, r);
       put("ros_messages", tag, sel + std::string(buf.begin(), buf.end()));
     }
     {
-      const auto l = tr::LcmConverter::toMessage(plain);
+      const auto l = tr::LcmConverter::to_message(plain);
       std::vector<std::uint8_t> buf(static_cast<std::size_t>(l.getEncodedSize()));
       l.encode(buf.data(), 0, l.getEncodedSize());
       put("lcm_messages", tag,
           sel + std::string(buf.begin() + 8, buf.end()));  // without the fingerprint
     }
     {
-      auto d = tr::DdsConverter::toMessage(plain);
+      auto d = tr::DdsConverter::to_message(plain);
       DdsPubSub type;
       eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&d)());
       type.serialize(&d, &payload);

@@ -67,11 +67,11 @@ TEST(DdsConverter, EveryTypeRoundTripsThroughCdrBytes) {
 
 TEST(DdsConverter, FieldsLandWhereTheirNamesSay) {
   const auto f = sample<msg::CargoForecast>(2);
-  const auto w = tr::DdsConverter::toMessage(f);
+  const auto w = tr::DdsConverter::to_message(f);
   EXPECT_EQ(w.liquefied_fraction_p10(), f.liquefied_fraction_p10);
   EXPECT_EQ(w.liquefied_fraction_p90(), f.liquefied_fraction_p90);
   EXPECT_EQ(w.thresholds().at(0).time_to_crossing_p90(), f.thresholds.at(0).time_to_crossing_s_p90);
-  const auto s = tr::DdsConverter::toMessage(sample<msg::StabilityWarning>(2));
+  const auto s = tr::DdsConverter::to_message(sample<msg::StabilityWarning>(2));
   EXPECT_EQ(s.priority(),
             holdwatch_dds::holdwatch_msgs::StabilityWarning_Constants::PRIORITY_ALARM);
   EXPECT_EQ(s.alert_id(), 3002);
@@ -80,7 +80,7 @@ TEST(DdsConverter, FieldsLandWhereTheirNamesSay) {
 
 TEST(DdsConverter, CargoStateEnsembleFieldsLandWhereTheirNamesSay) {
   const auto s = sample<msg::CargoState>(2);
-  const auto w = tr::DdsConverter::toMessage(s);
+  const auto w = tr::DdsConverter::to_message(s);
   EXPECT_EQ(w.liquefied_fraction_p10(), s.liquefied_fraction_p10);
   EXPECT_EQ(w.liquefied_fraction_p50(), s.liquefied_fraction_p50);
   EXPECT_EQ(w.liquefied_fraction_p90(), s.liquefied_fraction_p90);
@@ -90,17 +90,17 @@ TEST(DdsConverter, CargoStateEnsembleFieldsLandWhereTheirNamesSay) {
   EXPECT_EQ(w.saturation_spread(), s.saturation_spread);
   EXPECT_EQ(w.ensemble_members(), s.ensemble_members);
   EXPECT_EQ(w.cargo_moment(), s.cargo_moment_nm);  // the mean is not one of the percentiles
-  const msg::CargoState back = tr::DdsConverter::fromMessage(w);
+  const msg::CargoState back = tr::DdsConverter::from_message(w);
   EXPECT_TRUE(back == s) << "every field comes back";
 }
 
 TEST(DdsConverter, RefusesWhatDdsCannotCarry) {
   auto h = sample<msg::FluidPressure>(0);
   h.header.stamp_ns = -5;
-  EXPECT_THROW(tr::DdsConverter::toMessage(h), std::invalid_argument);
-  auto d = tr::DdsConverter::toMessage(sample<msg::DiagnosticArray>(2));
+  EXPECT_THROW(tr::DdsConverter::to_message(h), std::invalid_argument);
+  auto d = tr::DdsConverter::to_message(sample<msg::DiagnosticArray>(2));
   d.status().at(0).level(7);
-  EXPECT_THROW(tr::DdsConverter::fromMessage(d), std::invalid_argument);
+  EXPECT_THROW(tr::DdsConverter::from_message(d), std::invalid_argument);
 }
 
 class DdsPubSub : public ::testing::Test {

@@ -43,35 +43,35 @@ TEST(LcmConverter, EveryTypeRoundTripsThroughEncodedBytes) {
 
 TEST(LcmConverter, FieldsLandWhereTheirNamesSayAndLengthsAreSet) {
   const auto f = sample<msg::CargoForecast>(2);
-  const auto w = tr::LcmConverter::toMessage(f);
+  const auto w = tr::LcmConverter::to_message(f);
   EXPECT_EQ(w.n_times, static_cast<int>(f.times_s.size()));
   EXPECT_EQ(w.heel_angle_p10, f.heel_angle_rad_p10);
   EXPECT_EQ(w.heel_angle_p90, f.heel_angle_rad_p90);
   EXPECT_EQ(w.n_thresholds, 2);
   EXPECT_EQ(w.thresholds.at(1).time_to_crossing_p10, f.thresholds.at(1).time_to_crossing_s_p10);
-  const auto t = tr::LcmConverter::toMessage(sample<msg::Truth>(3));
+  const auto t = tr::LcmConverter::to_message(sample<msg::Truth>(3));
   EXPECT_EQ(t.n_holds, 3);
   EXPECT_EQ(t.heel, sample<msg::Truth>(3).heel_rad);
   // uint32 seconds beyond 2038 survive the int32_t wire field.
   msg::Clock late{static_cast<msg::TimeNs>(4000000000LL) * 1000000000LL + 7};
-  EXPECT_EQ(tr::LcmConverter::fromMessage(LcmBytes{}(tr::LcmConverter::toMessage(late))), late);
+  EXPECT_EQ(tr::LcmConverter::from_message(LcmBytes{}(tr::LcmConverter::to_message(late))), late);
 }
 
 TEST(LcmConverter, CargoStateEnsembleFieldsLandWhereTheirNamesSay) {
   const auto s = sample<msg::CargoState>(2);
-  const auto w = tr::LcmConverter::toMessage(s);
+  const auto w = tr::LcmConverter::to_message(s);
   ts::expect_ensemble_fields_on_wire(w, s);
-  const msg::CargoState back = tr::LcmConverter::fromMessage(w);
+  const msg::CargoState back = tr::LcmConverter::from_message(w);
   EXPECT_TRUE(back == s) << "every field comes back";
 }
 
 TEST(LcmConverter, RefusesWhatLcmCannotCarry) {
   auto f = sample<msg::CargoForecast>(1);
   f.times_s.push_back(1.0);
-  EXPECT_THROW(tr::LcmConverter::toMessage(f), std::invalid_argument);
-  auto a = tr::LcmConverter::toMessage(sample<msg::StabilityAck>(0));
+  EXPECT_THROW(tr::LcmConverter::to_message(f), std::invalid_argument);
+  auto a = tr::LcmConverter::to_message(sample<msg::StabilityAck>(0));
   a.command = 0;
-  EXPECT_THROW(tr::LcmConverter::fromMessage(a), std::invalid_argument);
+  EXPECT_THROW(tr::LcmConverter::from_message(a), std::invalid_argument);
 }
 
 TEST(LcmTransport, MemqEveryMessageTypeCrossesIntact) {
@@ -143,7 +143,7 @@ TEST_F(LcmHubPubSub, DamagedAndForeignBytesAreRefusedAndCounted) {
                                             [&](const msg::CargoForecast& f) { got.push_back(f); });
   lcm::LCM raw(hub_->url());
   ASSERT_TRUE(raw.good());
-  auto wire = tr::LcmConverter::toMessage(sample<msg::CargoForecast>(2));
+  auto wire = tr::LcmConverter::to_message(sample<msg::CargoForecast>(2));
   std::vector<std::uint8_t> good(static_cast<std::size_t>(wire.getEncodedSize()));
   wire.encode(good.data(), 0, static_cast<int>(good.size()));
   const auto publish = [&](const std::vector<std::uint8_t>& bytes) {

@@ -86,38 +86,38 @@ TEST(RosConverter, EveryTypeRoundTripsThroughSerializedBytes) {
 
 TEST(RosConverter, FieldsLandWhereTheirNamesSay) {
   const auto f = sample<msg::CargoForecast>(2);
-  const auto w = tr::RosConverter::toMessage(f);
+  const auto w = tr::RosConverter::to_message(f);
   EXPECT_EQ(w.heel_angle_p10, f.heel_angle_rad_p10);
   EXPECT_EQ(w.heel_angle_p90, f.heel_angle_rad_p90);
   EXPECT_EQ(w.residual_gz_area_p50, f.residual_gz_area_mrad_p50);
   EXPECT_EQ(w.thresholds.at(1).time_to_crossing_p90, f.thresholds.at(1).time_to_crossing_s_p90);
-  const auto imu = tr::RosConverter::toMessage(sample<msg::Imu>(1));
+  const auto imu = tr::RosConverter::to_message(sample<msg::Imu>(1));
   EXPECT_EQ(imu.linear_acceleration.z, sample<msg::Imu>(1).linear_acceleration_m_s2.z);
   EXPECT_EQ(imu.header.stamp.sec, 1700000000u);
   EXPECT_EQ(imu.header.stamp.nsec, 123456790u);
-  const auto cs = tr::RosConverter::toMessage(sample<msg::CargoState>(1));
+  const auto cs = tr::RosConverter::to_message(sample<msg::CargoState>(1));
   EXPECT_EQ(cs.cog_shift_y, sample<msg::CargoState>(1).cog_shift_y_m);
   EXPECT_EQ(cs.model_health, holdwatch_msgs::CargoState::HEALTH_DEGRADED);
 }
 
 TEST(RosConverter, CargoStateEnsembleFieldsLandWhereTheirNamesSay) {
   const auto s = sample<msg::CargoState>(2);
-  const auto w = tr::RosConverter::toMessage(s);
+  const auto w = tr::RosConverter::to_message(s);
   ts::expect_ensemble_fields_on_wire(w, s);
-  const msg::CargoState back = tr::RosConverter::fromMessage(w);
+  const msg::CargoState back = tr::RosConverter::from_message(w);
   EXPECT_TRUE(back == s) << "every field comes back";
 }
 
 TEST(RosConverter, RefusesWhatRosCannotCarry) {
   auto c = sample<msg::Clock>(0);
   c.clock_ns = -1;
-  EXPECT_THROW(tr::RosConverter::toMessage(c), std::invalid_argument);
+  EXPECT_THROW(tr::RosConverter::to_message(c), std::invalid_argument);
   auto f = sample<msg::CargoForecast>(1);
   f.heel_angle_rad_p50.pop_back();
-  EXPECT_THROW(tr::RosConverter::toMessage(f), std::invalid_argument);
-  auto w = tr::RosConverter::toMessage(sample<msg::StabilityWarning>(0));
+  EXPECT_THROW(tr::RosConverter::to_message(f), std::invalid_argument);
+  auto w = tr::RosConverter::to_message(sample<msg::StabilityWarning>(0));
   w.priority = 9;
-  EXPECT_THROW(tr::RosConverter::fromMessage(w), std::invalid_argument);
+  EXPECT_THROW(tr::RosConverter::from_message(w), std::invalid_argument);
 }
 
 // ros::init binds a process to one master, so the roscore is started once per process, on
@@ -177,7 +177,7 @@ TEST_F(RosPubSub, DamagedBytesAreRefusedAndCounted) {
                                             [&](const msg::CargoForecast& f) { got.push_back(f); });
   ros::NodeHandle nh;
   ros::Publisher raw = nh.advertise<RawForecastBytes>(topic, 100);
-  const auto wire = tr::RosConverter::toMessage(sample<msg::CargoForecast>(2));
+  const auto wire = tr::RosConverter::to_message(sample<msg::CargoForecast>(2));
   RawForecastBytes good;
   good.bytes.resize(ros::serialization::serializationLength(wire));
   ros::serialization::OStream os(good.bytes.data(), static_cast<std::uint32_t>(good.bytes.size()));

@@ -74,7 +74,7 @@ TEST(LcmLog, IdenticalInputGivesIdenticalBytes) {
 struct ImuCollector {
   std::vector<m::Imu> got;
   void onImu(const lcm::ReceiveBuffer*, const std::string&, const holdwatch_lcm::Imu* msg) {
-    got.push_back(nodes::transport::LcmConverter::fromMessage(*msg));
+    got.push_back(nodes::transport::LcmConverter::from_message(*msg));
   }
 };
 
@@ -115,7 +115,7 @@ TEST(LcmLogErrors, EmptyCutShortCorruptAndForeign) {
   // FluidPressure bytes on /hull/imu.
   {
     lcm::LogFile log(bad, "w");
-    auto p = nodes::transport::LcmConverter::toMessage(ts::sample<m::FluidPressure>(1));
+    auto p = nodes::transport::LcmConverter::to_message(ts::sample<m::FluidPressure>(1));
     std::vector<std::uint8_t> buf(static_cast<std::size_t>(p.getEncodedSize()));
     p.encode(buf.data(), 0, p.getEncodedSize());
     lcm::LogEvent e;

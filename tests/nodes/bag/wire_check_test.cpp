@@ -41,8 +41,8 @@ std::string rosProblem(const std::vector<std::uint8_t>& bytes, std::size_t size)
 
 template <class Plain>
 void expectRosWholeAndCut(int i) {
-  using Ros = decltype(tr::RosConverter::toMessage(std::declval<Plain>()));
-  const auto bytes = rosBytes(tr::RosConverter::toMessage(ts::sample<Plain>(i)));
+  using Ros = decltype(tr::RosConverter::to_message(std::declval<Plain>()));
+  const auto bytes = rosBytes(tr::RosConverter::to_message(ts::sample<Plain>(i)));
   EXPECT_EQ(rosProblem<Ros>(bytes, bytes.size()), "")
       << ros::message_traits::datatype<Ros>() << " " << i;
   for (std::size_t n = 0; n < bytes.size(); ++n) {
@@ -72,7 +72,7 @@ std::size_t forecastTimesCountAt(const holdwatch_msgs::CargoForecast& f) {
 }
 
 TEST(WireCheck, RosHugeArrayCountIsRefusedByName) {
-  const auto f = tr::RosConverter::toMessage(ts::sample<m::CargoForecast>(2));
+  const auto f = tr::RosConverter::to_message(ts::sample<m::CargoForecast>(2));
   auto bytes = rosBytes(f);
   const std::size_t at = forecastTimesCountAt(f);
   const std::uint32_t huge = 0x7fffffffu;
@@ -80,7 +80,7 @@ TEST(WireCheck, RosHugeArrayCountIsRefusedByName) {
   const std::string p = rosProblem<holdwatch_msgs::CargoForecast>(bytes, bytes.size());
   EXPECT_THAT(p, HasSubstr("times: 2147483647 elements of float64"));
   // Nested: the values of a diagnostic status.
-  const auto d = tr::RosConverter::toMessage(ts::sample<m::DiagnosticArray>(2));
+  const auto d = tr::RosConverter::to_message(ts::sample<m::DiagnosticArray>(2));
   ASSERT_FALSE(d.status.empty());
   auto dbytes = rosBytes(d);
   diagnostic_msgs::DiagnosticStatus s0 = d.status[0];
@@ -101,7 +101,7 @@ TEST(WireCheck, AnArrayCountDamagedInAnUncompressedBagIsAClearError) {
     w.write("/cargo/forecast", plain);
     w.close();
   }
-  const auto f = tr::RosConverter::toMessage(plain);
+  const auto f = tr::RosConverter::to_message(plain);
   const auto msg = rosBytes(f);
   std::string file = fileBytes(path);
   const std::size_t found = file.find(std::string(msg.begin(), msg.end()));
@@ -123,7 +123,7 @@ TEST(WireCheck, AnArrayCountDamagedInAnUncompressedBagIsAClearError) {
 #ifdef HOLDWATCH_BAG_HAVE_LCM
 template <class Plain>
 void expectLcmWholeAndCut(int i) {
-  auto l = tr::LcmConverter::toMessage(ts::sample<Plain>(i));
+  auto l = tr::LcmConverter::to_message(ts::sample<Plain>(i));
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(l.getEncodedSize()));
   ASSERT_EQ(l.encode(bytes.data(), 0, l.getEncodedSize()), l.getEncodedSize());
   EXPECT_EQ(tr::lcmWireProblem(l.getTypeName(), bytes.data(), bytes.size()), "")
@@ -151,7 +151,7 @@ TEST(WireCheck, LcmMessagesPassWholeAndFailCutShort) {
 TEST(WireCheck, AnArrayCountDamagedInAnLcmLogIsAClearError) {
   test_support::TempDir dir;
   const std::string path = dir.path() + "/forecast.lcmlog";
-  auto l = tr::LcmConverter::toMessage(stamped<m::CargoForecast>(2, 2000000000));
+  auto l = tr::LcmConverter::to_message(stamped<m::CargoForecast>(2, 2000000000));
   std::vector<std::uint8_t> buf(static_cast<std::size_t>(l.getEncodedSize()));
   l.encode(buf.data(), 0, l.getEncodedSize());
   // n_times follows the fingerprint, the header (seq, stamp, frame_id) and the horizon.

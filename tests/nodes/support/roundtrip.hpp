@@ -17,8 +17,8 @@ template <class Conv, class T, class Through>
 void expectRoundTrip(Through through) {
   for (int i : kRoundTripSamples) {
     const T s = sample<T>(i);
-    const auto wire = through(Conv::toMessage(s));
-    const T back = Conv::fromMessage(wire);
+    const auto wire = through(Conv::to_message(s));
+    const T back = Conv::from_message(wire);
     EXPECT_TRUE(back == s) << typeid(T).name() << " sample " << i << " changed in a round trip";
   }
 }

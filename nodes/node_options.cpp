@@ -1,11 +1,17 @@
 #include "nodes/node_options.hpp"
 
+#include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <stdexcept>
 
+#include "nodes/node_parameters.hpp"
+#include "nodes/predictor_app.hpp"
+#include "nodes/simulator_app.hpp"
 #include "nodes/transport/transport_factory.hpp"
+#include "nodes/voyage.hpp"
 
 namespace holdwatch::nodes {
 namespace {
@@ -138,6 +144,63 @@ void install_stop_handlers() {
 
 std::unique_ptr<transport::Transport> make_node_transport(const NodeOptions& o) {
   return transport::makeTransport(o.transport, o.transport_options);
+}
+
+NodeStart start_node(int argc, char** argv, NodeKind kind) {
+  const char* name = kind == NodeKind::kSimulator   ? "holdwatch_simulator"
+                     : kind == NodeKind::kPredictor ? "holdwatch_predictor"
+                                                    : "holdwatch_bridge";
+  NodeOptions o = parse_node_options(argc, argv, name);
+  // The parameters (read through the transport) may name the scene: connect first.
+  std::unique_ptr<transport::Transport> t;
+  if (o.transport != "inprocess") {
+    t = make_node_transport(o);
+    read_node_parameters(*t, kind, o);
+  }
+  scene::Scene scene = load_node_scene(o);
+  if (kind == NodeKind::kPredictor && !scene.predictor)
+    throw std::invalid_argument(o.scene_file + ": the scene has no predictor component");
+  install_stop_handlers();
+  return NodeStart{std::move(o), std::move(t), std::move(scene)};
+}
+
+SimulatorConfig simulator_config(const NodeOptions& o) {
+  SimulatorConfig c;
+  c.duration_s = o.duration_s;
+  c.real_time = o.real_time;
+  c.rate = o.rate;
+  c.node_name = o.node_name;
+  c.wait_for_subscribers = o.wait_for_subscribers;
+  c.sensor_qos = o.reliable_sensors ? transport::Qos::kReliable : transport::Qos::kSensorData;
+  // Live without sim time: stamps are Unix time from the start of the run.
+  if (o.real_time && !o.use_sim_time) {
+    c.stamp_origin_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                            std::chrono::system_clock::now().time_since_epoch())
+                            .count();
+  }
+  return c;
+}
+
+PredictorAppConfig predictor_config(const NodeOptions& o) {
+  PredictorAppConfig c;
+  c.deterministic = o.deterministic;
+  c.use_sim_time = o.use_sim_time;
+  c.duration_s = o.duration_s;
+  c.state_period_s = o.state_period_s;
+  c.node_name = o.node_name;
+  c.sensor_qos = o.reliable_sensors ? transport::Qos::kReliable : transport::Qos::kSensorData;
+  return c;
+}
+
+int run_inprocess_voyage(const NodeStart& node, const PredictorAppConfig& predictor) {
+  const NodeOptions& o = node.options;
+  run_voyage(node.scene, VoyageConfig{o.duration_s, 0.1, o.real_time, o.rate, predictor, {}},
+             [](const auto& w) { std::printf("%s\n", describe(w).c_str()); });
+  return 0;
+}
+
+void deliver_in_flight(transport::Transport& transport) {
+  transport.spinFor(std::chrono::milliseconds(500));
 }
 
 int guarded_main(const std::string& program, int argc, char** argv, int (*main_body)(int, char**)) {

@@ -1,6 +1,6 @@
 // Command line of the node executables (holdwatch_simulator_node, holdwatch_predictor_node),
-// shared so that both mains stay a few lines: options, the transport they select, and a stop
-// flag set by SIGINT/SIGTERM.
+// shared so that both mains stay a few lines: options, the transport they select, the app
+// configurations they set, the in-process voyage, and a stop flag set by SIGINT/SIGTERM.
 //
 //   --transport inprocess|ros|lcm|dds   default inprocess (then the main runs the in-process
 //                                       voyage: simulator and predictor in this one process)
@@ -42,6 +42,11 @@
 
 namespace holdwatch::nodes {
 
+struct SimulatorConfig;
+struct PredictorAppConfig;
+
+enum class NodeKind { kSimulator, kPredictor, kBridge };
+
 struct NodeOptions {
   std::string transport = "inprocess";
   std::string scene_file;
@@ -75,6 +80,28 @@ void install_stop_handlers();
 
 /// The transport the options name (ROS node / DDS participant named after the node).
 std::unique_ptr<transport::Transport> make_node_transport(const NodeOptions& o);
+
+/// What the simulator and predictor mains start from.
+struct NodeStart {
+  NodeOptions options;
+  std::unique_ptr<transport::Transport> transport;  ///< none for --transport inprocess
+  scene::Scene scene;
+};
+
+/// Parses argv; for a transport other than inprocess connects it and reads the node's
+/// parameters through it (they may name the scene); loads the scene (a predictor's must have a
+/// predictor component) and installs the stop handlers. Throws as the steps it runs.
+NodeStart start_node(int argc, char** argv, NodeKind kind);
+
+SimulatorConfig simulator_config(const NodeOptions& o);
+PredictorAppConfig predictor_config(const NodeOptions& o);
+
+/// --transport inprocess: the whole voyage in this process, each warning printed as published.
+/// Returns the exit status (0).
+int run_inprocess_voyage(const NodeStart& node, const PredictorAppConfig& predictor);
+
+/// After a run: reliable writers (DDS) deliver what is in flight before the endpoint goes away.
+void deliver_in_flight(transport::Transport& transport);
 
 /// Runs main_body, printing any exception to stderr as "<program>: <what>" (exit status 1).
 int guarded_main(const std::string& program, int argc, char** argv, int (*main_body)(int, char**));

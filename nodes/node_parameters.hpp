@@ -34,8 +34,6 @@
 
 namespace holdwatch::nodes {
 
-enum class NodeKind { kSimulator, kPredictor, kBridge };
-
 /// Typed reads of one node's parameters. Each throws std::invalid_argument
 /// "parameter /<node>/<name>: needs <what>, got <value> (<type>)" for a value of another type or
 /// out of range; nullopt when the parameter is not set. Integers are accepted as numbers.

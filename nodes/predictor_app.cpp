@@ -655,4 +655,18 @@ void PredictorApp::finish() {
   publish_diagnostics(now());
 }
 
+std::string PredictorApp::summary() const {
+  char line[300];
+  std::snprintf(line, sizeof line,
+                "model time %.2f s, IMU %llu received %llu accepted, pressure %llu, %llu states, "
+                "%llu warnings, %llu forecasts",
+                time(), static_cast<unsigned long long>(stats_.imu_received),
+                static_cast<unsigned long long>(stats_.imu_accepted),
+                static_cast<unsigned long long>(stats_.pressure_received),
+                static_cast<unsigned long long>(stats_.states_published),
+                static_cast<unsigned long long>(stats_.warnings_published),
+                static_cast<unsigned long long>(stats_.forecasts_published));
+  return line;
+}
+
 }  // namespace holdwatch::nodes

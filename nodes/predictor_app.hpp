@@ -134,6 +134,8 @@ class PredictorApp {
   bool reached_duration() const;
   const predictor::Predictor& predictor() const { return predictor_; }
   const PredictorAppStats& stats() const { return stats_; }
+  /// One line for the end of a run: "model time 12.00 s, IMU 1200 received 1200 accepted, ...".
+  std::string summary() const;
   /// Inputs waiting in the deterministic reorder buffer.
   std::size_t buffered_inputs() const { return buffer_.size(); }
 

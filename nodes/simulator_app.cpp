@@ -278,4 +278,13 @@ void SimulatorApp::finish() {
   publish_diagnostics();
 }
 
+std::string SimulatorApp::summary() const {
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "%.2f s simulated in %.2f s wall, %llu IMU, %llu pressure samples", time(),
+                stats_.wall_seconds, static_cast<unsigned long long>(stats_.imu_published),
+                static_cast<unsigned long long>(stats_.pressure_published));
+  return line;
+}
+
 }  // namespace holdwatch::nodes

@@ -89,6 +89,8 @@ class SimulatorApp {
   double duration() const { return duration_; }
   const coupled::ShipCargoSimulation& simulation() const { return *sim_; }
   const SimulatorStats& stats() const { return stats_; }
+  /// One line for the end of a run: "12.00 s simulated in 1.20 s wall, 1200 IMU, ...".
+  std::string summary() const;
   std::size_t pressure_sensor_count() const { return pressure_.size(); }
   bool has_imu() const { return imu_ != nullptr; }
 
